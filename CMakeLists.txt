@@ -1,0 +1,62 @@
+cmake_minimum_required(VERSION 3.16)
+project(hlsfusion VERSION 0.1 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+add_compile_options(-Wall -Wextra)
+# -O2 plus -march=x86-64-v2 keeps results identical across the machines CI and users have;
+# no -ffast-math: ref is the numerical oracle.
+set(CMAKE_CXX_FLAGS_RELEASE "-O2 -DNDEBUG")
+
+option(HF_BUILD_TESTS "Build the test suite" ON)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(PNG REQUIRED)
+find_package(OpenMP REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 CONFIG QUIET)
+find_package(Threads REQUIRED)
+
+# hf_core: public types (header-only plus small helpers)
+file(GLOB HF_CORE_SRC CONFIGURE_DEPENDS src/core/*.cpp)
+add_library(hf_core STATIC ${HF_CORE_SRC})
+target_include_directories(hf_core PUBLIC include src)
+target_link_libraries(hf_core PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json)
+
+# hf_kernels: every kernel's math + schedules, and the dispatch switch
+file(GLOB_RECURSE HF_KERNELS_SRC CONFIGURE_DEPENDS src/kernels/*.cpp)
+add_library(hf_kernels STATIC ${HF_KERNELS_SRC})
+target_link_libraries(hf_kernels PUBLIC hf_core PRIVATE OpenMP::OpenMP_CXX)
+
+# hf_io: datasets, synthetic generator, writers
+file(GLOB_RECURSE HF_IO_SRC CONFIGURE_DEPENDS src/io/*.cpp)
+add_library(hf_io STATIC ${HF_IO_SRC})
+target_link_libraries(hf_io PUBLIC hf_core PNG::PNG PRIVATE OpenMP::OpenMP_CXX)
+
+# hf_eval: trajectory and reconstruction scoring, mesh extraction
+file(GLOB_RECURSE HF_EVAL_SRC CONFIGURE_DEPENDS src/eval/*.cpp)
+add_library(hf_eval STATIC ${HF_EVAL_SRC})
+target_link_libraries(hf_eval PUBLIC hf_core PRIVATE OpenMP::OpenMP_CXX)
+
+# hf_pipeline: the KinectFusion frame loop
+file(GLOB_RECURSE HF_PIPELINE_SRC CONFIGURE_DEPENDS src/pipeline/*.cpp)
+add_library(hf_pipeline STATIC ${HF_PIPELINE_SRC})
+target_link_libraries(hf_pipeline PUBLIC hf_kernels)
+
+# the CLI
+file(GLOB HF_APP_SRC CONFIGURE_DEPENDS apps/*.cpp)
+add_executable(hlsfusion ${HF_APP_SRC})
+target_link_libraries(hlsfusion PRIVATE hf_pipeline hf_io hf_eval OpenMP::OpenMP_CXX)
+if(CLI11_FOUND)
+  target_link_libraries(hlsfusion PRIVATE CLI11::CLI11)
+endif()
+
+if(HF_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

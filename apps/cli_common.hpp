@@ -1,0 +1,33 @@
+#pragma once
+// Helpers shared by the CLI's subcommands.
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace hf::cli {
+
+/// Usage error: exit status 2.
+struct UsageError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+/// Parses "a,b,c" into exactly n finite numbers; throws UsageError naming the flag.
+std::vector<float> parse_numbers(const std::string& text, size_t n, const std::string& flag);
+
+/// Creates the directory (and parents); throws InputError naming it.
+void make_directory(const std::string& dir);
+
+/// Progress line on stderr: rewrites one line on a terminal, prints every ~5 s otherwise.
+class Progress {
+ public:
+  Progress(size_t total, bool enabled);
+  void update(size_t done, const std::string& detail);
+  void finish();
+
+ private:
+  size_t total_;
+  bool enabled_, tty_;
+  double start_s_, last_s_ = -1e9;
+};
+
+}  // namespace hf::cli

@@ -1,0 +1,49 @@
+#pragma once
+// The CLI's subcommands: each registers its flags on a CLI11 app and runs after parsing.
+#include <CLI/CLI.hpp>
+#include <cstdint>
+#include <string>
+
+namespace hf::cli {
+
+struct SourceOptions {
+  bool synthetic = false;
+  std::string dataset;
+  std::string camera;       ///< "fx,fy,cx,cy"
+  float depth_scale = -1;   ///< units per metre; -1 = the dataset's own
+  bool no_noise = false;
+  uint64_t seed = 42;
+  std::string trajectory;   ///< synthetic camera path
+};
+void add_source_options(CLI::App& app, SourceOptions& o, bool synthetic_only = false);
+
+struct RunOptions {
+  SourceOptions source;
+  size_t frames = 0;
+  std::string out = "hlsfusion_out";
+  int ratio = 0, volume_resolution = 0, tracking_rate = 0, integration_rate = 0;
+  float volume_size = 0, mu = 0;
+  std::string init_pose, schedule = "ref", config_file;
+  bool quiet = false;
+  bool no_renders = false;
+};
+void add_run_command(CLI::App& app, RunOptions& o);
+int run_command(const RunOptions& o, const CLI::App& sub);
+
+struct EvalOptions {
+  std::string estimate, groundtruth, json;
+  double max_dt = 0.02;
+  std::string mesh;          ///< PLY to score against the synthetic scene
+};
+void add_eval_command(CLI::App& app, EvalOptions& o);
+int eval_command(const EvalOptions& o);
+
+struct SynthOptions {
+  SourceOptions source;
+  std::string out;
+  size_t frames = 0;
+};
+void add_synth_command(CLI::App& app, SynthOptions& o);
+int synth_command(const SynthOptions& o);
+
+}  // namespace hf::cli

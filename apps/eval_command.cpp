@@ -1,0 +1,45 @@
+// `hlsfusion eval`: ATE and RPE of a TUM trajectory against ground truth.
+#include <cstdio>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "commands.hpp"
+#include "eval/trajectory_error.hpp"
+#include "io/trajectory_io.hpp"
+
+namespace hf::cli {
+
+void add_eval_command(CLI::App& app, EvalOptions& o) {
+  app.add_option("--estimate", o.estimate, "Estimated trajectory (TUM format)")->required();
+  app.add_option("--groundtruth", o.groundtruth, "Ground-truth trajectory (TUM format)")->required();
+  app.add_option("--max-dt", o.max_dt, "Largest timestamp difference for a match, seconds")->capture_default_str();
+  app.add_option("--json", o.json, "Also write the numbers as JSON");
+}
+
+int eval_command(const EvalOptions& o) {
+  const Trajectory est = io::read_tum_trajectory(o.estimate);
+  const Trajectory gt = io::read_tum_trajectory(o.groundtruth);
+  const auto matches = eval::associate(est, gt, o.max_dt);
+  if (matches.size() < 3)
+    throw InputError(o.estimate + ": only " + std::to_string(matches.size()) + " of " + std::to_string(est.size()) +
+                     " poses match " + o.groundtruth + " within " + std::to_string(o.max_dt) +
+                     " s (need 3; do the timestamps use the same clock?)");
+  const eval::AteResult a = eval::ate(est, gt, o.max_dt);
+  const eval::RpeResult r = eval::rpe(est, gt, 1, o.max_dt);
+  std::printf("matched poses   %zu of %zu\n", a.matched, est.size());
+  std::printf("ATE rmse        %.6f m\nATE mean        %.6f m\nATE median      %.6f m\nATE max         %.6f m\n",
+              a.rmse_m, a.mean_m, a.median_m, a.max_m);
+  std::printf("RPE trans rmse  %.6f m (per frame)\nRPE rot rmse    %.6f deg (per frame)\n", r.trans_rmse_m,
+              r.rot_rmse_deg);
+  if (!o.json.empty()) {
+    nlohmann::json j = {{"matched", a.matched},      {"ate_rmse_m", a.rmse_m},    {"ate_mean_m", a.mean_m},
+                        {"ate_median_m", a.median_m}, {"ate_max_m", a.max_m},      {"rpe_trans_m", r.trans_rmse_m},
+                        {"rpe_rot_deg", r.rot_rmse_deg}};
+    std::ofstream out(o.json);
+    if (!out) throw InputError(o.json + ": cannot write");
+    out << j.dump(2) << "\n";
+  }
+  return 0;
+}
+
+}  // namespace hf::cli

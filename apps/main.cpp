@@ -1,0 +1,54 @@
+// hlsfusion: the command-line entry point. Exit status 0 success, 2 usage error, 1 bad input or
+// runtime failure.
+#include <CLI/CLI.hpp>
+#include <cstdio>
+
+#include "cli_common.hpp"
+#include "commands.hpp"
+#include "hlsfusion/types.hpp"
+
+int main(int argc, char** argv) {
+  using namespace hf::cli;
+  CLI::App app{"hlsfusion: KinectFusion dense SLAM with ref / fast / HLS kernel schedules"};
+  app.require_subcommand(1);
+  app.set_help_all_flag("--help-all", "Help for every subcommand");
+
+  RunOptions run;
+  CLI::App* run_cmd = app.add_subcommand("run", "Run KinectFusion over a dataset and write trajectory, summary, mesh, pictures");
+  add_run_command(*run_cmd, run);
+  EvalOptions ev;
+  CLI::App* eval_cmd = app.add_subcommand("eval", "ATE and RPE of an estimated trajectory against ground truth");
+  add_eval_command(*eval_cmd, ev);
+  SynthOptions syn;
+  CLI::App* synth_cmd = app.add_subcommand("synth", "Write the synthetic sequence as a TUM RGB-D folder");
+  add_synth_command(*synth_cmd, syn);
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::fprintf(stderr, "hlsfusion: %s\nRun 'hlsfusion --help' for usage.\n", e.what());
+    return 2;
+  }
+  try {
+    if (*run_cmd) return run_command(run, *run_cmd);
+    if (*eval_cmd) return eval_command(ev);
+    if (*synth_cmd) return synth_command(syn);
+  } catch (const UsageError& e) {
+    std::fprintf(stderr, "hlsfusion: %s\n", e.what());
+    return 2;
+  } catch (const std::invalid_argument& e) {  // unknown schedule / kernel names
+    std::fprintf(stderr, "hlsfusion: %s\n", e.what());
+    return 2;
+  } catch (const hf::InputError& e) {
+    std::fprintf(stderr, "hlsfusion: error: %s\n", e.what());
+    return 1;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "hlsfusion: error: %s\n", e.what());
+    return 1;
+  }
+  return 2;
+}

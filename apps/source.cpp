@@ -1,0 +1,45 @@
+#include "source.hpp"
+
+#include <cmath>
+
+#include "cli_common.hpp"
+
+namespace hf::cli {
+
+void add_source_options(CLI::App& app, SourceOptions& o, bool synthetic_only) {
+  if (!synthetic_only) {
+    app.add_flag("--synthetic", o.synthetic, "Use the embedded synthetic room sequence (the default dataset)");
+    app.add_option("--dataset", o.dataset, "TUM RGB-D / ICL-NUIM folder, 7-Scenes-style folder, or SLAMBench .raw file");
+    app.add_option("--depth-scale", o.depth_scale, "Depth units per metre (default: the format's: 5000 TUM, 1000 mm)");
+  }
+  app.add_option("--camera", o.camera, "Intrinsics fx,fy,cx,cy in pixels of the input image");
+  app.add_flag("--no-noise", o.no_noise, "Synthetic: exact depth, no sensor noise model");
+  app.add_option("--seed", o.seed, "Synthetic: noise seed")->capture_default_str();
+  app.add_option("--trajectory", o.trajectory, "Synthetic: camera path (TUM format; default: ../shared/data/icl_nuim_lr2.gt.freiburg)");
+}
+
+std::unique_ptr<io::Dataset> open_source(const SourceOptions& o) {
+  if (o.synthetic == !o.dataset.empty()) throw UsageError("give exactly one of --synthetic or --dataset PATH");
+  if (o.depth_scale != -1 && (!(o.depth_scale > 0) || !std::isfinite(o.depth_scale)))
+    throw UsageError("--depth-scale must be a positive number of depth units per metre");
+  std::optional<Intrinsics> camera;
+  if (!o.camera.empty()) {
+    const auto v = parse_numbers(o.camera, 4, "--camera");
+    if (v[0] <= 0 || v[1] <= 0) throw UsageError("--camera: focal lengths must be positive");
+    camera = Intrinsics{v[0], v[1], v[2], v[3]};
+  }
+  if (o.synthetic) {
+    io::SyntheticOptions so;
+    so.trajectory_path = o.trajectory.empty() ? io::default_trajectory_path() : o.trajectory;
+    so.noise.enabled = !o.no_noise;
+    so.noise.seed = o.seed;
+    if (camera) so.camera = *camera;
+    return std::make_unique<io::SyntheticDataset>(so);
+  }
+  io::DatasetOverrides ov;
+  ov.camera = camera;
+  if (o.depth_scale != -1) ov.units_per_metre = o.depth_scale;
+  return io::open_dataset(o.dataset, ov);
+}
+
+}  // namespace hf::cli

@@ -1,0 +1,77 @@
+#pragma once
+// The KinectFusion frame loop (SLAMBench1 control flow). The pipeline takes frames, not files.
+#include <array>
+#include <vector>
+
+#include "hlsfusion/config.hpp"
+#include "hlsfusion/kernels.hpp"
+
+namespace hf {
+
+/// What one stage did this frame.
+struct StageResult {
+  bool ran = false;
+  bool ok = false;
+};
+
+struct FrameResult {
+  int frame = 0;            ///< 0-based index of frames given to process()
+  StageResult preprocess;   ///< mm2m_sample + bilateral_filter
+  StageResult track;        ///< pyramid + ICP + check_pose; ok = tracking accepted
+  StageResult integrate;
+  StageResult raycast;
+  Pose pose;                ///< camera to volume frame after this frame
+  double residual_rms_m = 0;    ///< of the last ICP iteration at level 0 (0 if not tracked)
+  double inlier_fraction = 0;   ///< same
+  std::array<double, kKernelCount> kernel_ms{};  ///< wall time per kernel this frame
+  double total_ms = 0;
+};
+
+class Pipeline {
+ public:
+  /// Validates the config (throws InputError) and allocates every buffer once.
+  explicit Pipeline(const Config& config, const ScheduleTable& schedules = ScheduleTable());
+
+  /// Processes one frame; the frame's size must be config.input_width x input_height.
+  FrameResult process(const DepthFrame& frame);
+
+  /// Camera-to-volume pose.
+  const Pose& pose() const { return pose_; }
+  const Pose& initial_pose() const { return initial_pose_; }
+  /// Sets the starting pose (before the first frame): e.g. the `auto` placement.
+  void set_initial_pose(const Pose& p);
+  const Volume& volume() const { return volume_; }
+  const Config& config() const { return config_; }
+  const ScheduleTable& schedules() const { return schedules_; }
+
+  /// Raycasts the model from an arbitrary pose into caller buffers (world-frame vertex/normal),
+  /// between depths near_m and far_m along the optical axis.
+  void render_model(Image<Vec3f>& vertex, Image<Vec3f>& normal, const Pose& pose, const Intrinsics& K,
+                    int width, int height, float near_m, float far_m) const;
+  /// The latest filtered depth at compute size (metres).
+  const Image<float>& filtered_depth() const { return depth_pyramid_[0]; }
+
+  /// Camera-to-volume pose for SLAMBench's init_pose fractions.
+  static Pose pose_from_fractions(const Eigen::Vector3f& fractions, float volume_size_m);
+
+ private:
+  void preprocess(const DepthFrame& frame, FrameResult& r);
+  bool track(FrameResult& r);
+  void integrate(FrameResult& r);
+  void raycast(FrameResult& r);
+
+  Config config_;
+  ScheduleTable schedules_;
+  Intrinsics K_;  ///< compute-size intrinsics
+  Pose pose_, initial_pose_, raycast_pose_;
+  Volume volume_;
+  int frame_ = 0;
+
+  Image<float> raw_depth_;                 ///< mm2m output, feeds integrate
+  std::array<Image<float>, 3> depth_pyramid_;
+  std::array<Image<Vec3f>, 3> vertex_, normal_;
+  Image<Vec3f> ref_vertex_, ref_normal_;   ///< raycast, world frame
+  Image<TrackData> track_data_;
+};
+
+}  // namespace hf

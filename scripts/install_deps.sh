@@ -1,0 +1,18 @@
+#!/usr/bin/env bash
+# Installs the Debian packages hlsfusion builds with, only those that are missing.
+set -euo pipefail
+packages=(build-essential cmake libeigen3-dev libpng-dev libcli11-dev nlohmann-json3-dev
+          libgtest-dev libbenchmark-dev libomp-dev)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "install_deps: all packages present"
+  exit 0
+fi
+echo "install_deps: installing ${missing[*]}"
+SUDO=""
+[ "$(id -u)" -ne 0 ] && SUDO="sudo"
+$SUDO apt-get update -qq
+DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq "${missing[@]}"

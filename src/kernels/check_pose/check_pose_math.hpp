@@ -1,0 +1,16 @@
+#pragma once
+// Accepting or rejecting a tracked pose (SLAMBench checPoseKernel, SPEC check_pose).
+#include <cmath>
+
+namespace hf {
+
+/// Tracking succeeded iff sqrt(sum e^2 / inliers) <= max_rms and inliers / pixels >= min_fraction.
+/// Zero inliers or non-finite sums always fail (never a NaN pose).
+inline bool tracking_acceptable(double error_sq, double inliers, double pixels, double max_rms,
+                                double min_fraction) {
+  if (!(inliers > 0) || !std::isfinite(error_sq) || !std::isfinite(inliers)) return false;
+  const double rms = std::sqrt(error_sq / inliers);
+  return rms <= max_rms && inliers / pixels >= min_fraction;
+}
+
+}  // namespace hf

@@ -1,0 +1,108 @@
+// The one switch per kernel that routes a call to its schedule.
+#include <stdexcept>
+#include <string>
+
+#include "kernels/ref.hpp"
+
+namespace hf {
+
+namespace {
+
+constexpr const char* kKernelNames[kKernelCount] = {
+    "mm2m_sample", "bilateral_filter", "half_sample", "depth2vertex", "vertex2normal", "track",
+    "reduce",      "update_pose",      "check_pose",  "integrate",    "raycast"};
+
+[[noreturn]] void unavailable(Kernel k, Schedule s) {
+  throw std::invalid_argument(std::string("kernel ") + kernel_name(k) + " has no '" + schedule_name(s) +
+                              "' schedule (available: ref)");
+}
+
+}  // namespace
+
+const char* kernel_name(Kernel k) { return kKernelNames[static_cast<int>(k)]; }
+
+const char* schedule_name(Schedule s) {
+  switch (s) {
+    case Schedule::ref: return "ref";
+    case Schedule::fast: return "fast";
+    case Schedule::hw: return "hw";
+  }
+  return "unknown";
+}
+
+Schedule parse_schedule(const std::string& s) {
+  if (s == "ref") return Schedule::ref;
+  if (s == "fast") return Schedule::fast;
+  if (s == "hw") return Schedule::hw;
+  throw std::invalid_argument("unknown schedule '" + s + "' (expected ref, fast or hw)");
+}
+
+Kernel parse_kernel(const std::string& s) {
+  for (int i = 0; i < kKernelCount; ++i)
+    if (s == kKernelNames[i]) return static_cast<Kernel>(i);
+  std::string all;
+  for (const char* n : kKernelNames) all += std::string(all.empty() ? "" : ", ") + n;
+  throw std::invalid_argument("unknown kernel '" + s + "' (expected one of: " + all + ")");
+}
+
+void mm2m_sample(Image<float>& out, const Image<uint16_t>& in, const Mm2mParams& p, Schedule s) {
+  if (s != Schedule::ref) unavailable(Kernel::mm2m_sample, s);
+  ref::mm2m_sample(out, in, p);
+}
+
+void bilateral_filter(Image<float>& out, const Image<float>& in, const BilateralParams& p, Schedule s) {
+  if (s != Schedule::ref) unavailable(Kernel::bilateral_filter, s);
+  ref::bilateral_filter(out, in, p);
+}
+
+void half_sample(Image<float>& out, const Image<float>& in, const HalfSampleParams& p, Schedule s) {
+  if (s != Schedule::ref) unavailable(Kernel::half_sample, s);
+  ref::half_sample(out, in, p);
+}
+
+void depth2vertex(Image<Vec3f>& out, const Image<float>& depth, const Intrinsics& K, Schedule s) {
+  if (s != Schedule::ref) unavailable(Kernel::depth2vertex, s);
+  ref::depth2vertex(out, depth, K);
+}
+
+void vertex2normal(Image<Vec3f>& out, const Image<Vec3f>& vertex, Schedule s) {
+  if (s != Schedule::ref) unavailable(Kernel::vertex2normal, s);
+  ref::vertex2normal(out, vertex);
+}
+
+void track(Image<TrackData>& out, const Image<Vec3f>& vertex, const Image<Vec3f>& normal,
+           const Image<Vec3f>& ref_vertex, const Image<Vec3f>& ref_normal, const Pose& pose, const Pose& ref_pose,
+           const Intrinsics& ref_K, const TrackParams& p, Schedule s) {
+  if (s != Schedule::ref) unavailable(Kernel::track, s);
+  ref::track(out, vertex, normal, ref_vertex, ref_normal, pose, ref_pose, ref_K, p);
+}
+
+void reduce(ReduceSums& out, const Image<TrackData>& track, Schedule s) {
+  if (s != Schedule::ref) unavailable(Kernel::reduce, s);
+  ref::reduce(out, track);
+}
+
+bool update_pose(Pose& pose, const ReduceSums& sums, const UpdatePoseParams& p, Schedule s) {
+  if (s != Schedule::ref) unavailable(Kernel::update_pose, s);
+  return ref::update_pose(pose, sums, p);
+}
+
+bool check_pose(Pose& pose, const Pose& old_pose, const ReduceSums& sums, int width, int height,
+                const CheckPoseParams& p, Schedule s) {
+  if (s != Schedule::ref) unavailable(Kernel::check_pose, s);
+  return ref::check_pose(pose, old_pose, sums, width, height, p);
+}
+
+void integrate(Volume& vol, const Image<float>& depth, const Intrinsics& K, const Pose& pose,
+               const IntegrateParams& p, Schedule s) {
+  if (s != Schedule::ref) unavailable(Kernel::integrate, s);
+  ref::integrate(vol, depth, K, pose, p);
+}
+
+void raycast(Image<Vec3f>& vertex, Image<Vec3f>& normal, int width, int height, const Volume& vol,
+             const Intrinsics& K, const Pose& pose, const RaycastParams& p, Schedule s) {
+  if (s != Schedule::ref) unavailable(Kernel::raycast, s);
+  ref::raycast(vertex, normal, width, height, vol, K, pose, p);
+}
+
+}  // namespace hf

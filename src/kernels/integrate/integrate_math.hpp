@@ -1,0 +1,37 @@
+#pragma once
+// TSDF fusion of one depth map (Curless & Levoy 1996; Newcombe 2011 eq. 9-11; SLAMBench
+// integrateKernel, SPEC integrate).
+#include <cmath>
+
+#include "hlsfusion/vec.hpp"
+
+namespace hf {
+
+/// Signed distance along the viewing ray from voxel centre p (camera frame) to the measured
+/// surface: sdf = (D - z) * sqrt(1 + (x/z)^2 + (y/z)^2), D the depth at p's pixel.
+template <class T>
+inline T integrate_sdf(T depth, const Vec3<T>& p_cam) {
+  using std::sqrt;
+  const T inv_z = T(1) / p_cam.z;
+  const T a = p_cam.x * inv_z, b = p_cam.y * inv_z;
+  return (depth - p_cam.z) * sqrt(T(1) + a * a + b * b);
+}
+
+/// Running weighted average of the truncated sdf: only where sdf > -mu (not far behind the
+/// surface); tsdf = clamp((w tsdf + min(1, sdf/mu)) / (w + 1), -1, 1), w = min(w + 1, max_w).
+/// Returns false (voxel untouched) when sdf <= -mu.
+template <class T>
+inline bool integrate_voxel(T& tsdf, T& weight, T sdf, T mu, T max_weight) {
+  if (!(sdf > -mu)) return false;
+  T f = sdf / mu;
+  if (f > T(1)) f = T(1);
+  T t = (weight * tsdf + f) / (weight + T(1));
+  if (t < T(-1)) t = T(-1);
+  if (t > T(1)) t = T(1);
+  tsdf = t;
+  weight = weight + T(1);
+  if (weight > max_weight) weight = max_weight;
+  return true;
+}
+
+}  // namespace hf

@@ -1,0 +1,89 @@
+#pragma once
+// Surface prediction by ray marching the TSDF (Parker 1998; Newcombe 2011 sec. 3.4; SLAMBench
+// raycastKernel, SPEC raycast). Templated on a voxel fetch so any storage layout works.
+#include <algorithm>
+#include <cmath>
+
+#include "hlsfusion/vec.hpp"
+
+// The march calls the interpolation ~60 times per ray; GCC's heuristics leave it out of line.
+#if defined(__GNUC__) && !defined(__SYNTHESIS__)
+#define HF_ALWAYS_INLINE inline __attribute__((always_inline))
+#else
+#define HF_ALWAYS_INLINE inline
+#endif
+
+namespace hf {
+
+/// Trilinear interpolation of c[z][y][x] at fractional offsets (fx, fy, fz) in [0, 1).
+template <class T>
+HF_ALWAYS_INLINE T trilinear(const T (&c)[2][2][2], T fx, T fy, T fz) {
+  const T x00 = c[0][0][0] + (c[0][0][1] - c[0][0][0]) * fx, x01 = c[0][1][0] + (c[0][1][1] - c[0][1][0]) * fx;
+  const T x10 = c[1][0][0] + (c[1][0][1] - c[1][0][0]) * fx, x11 = c[1][1][0] + (c[1][1][1] - c[1][1][0]) * fx;
+  const T y0 = x00 + (x01 - x00) * fy, y1 = x10 + (x11 - x10) * fy;
+  return y0 + (y1 - y0) * fz;
+}
+
+/// tsdf at a point p (volume metres): voxel centres sit at (i + 0.5) * voxel size, indices clamped
+/// to the volume (SLAMBench Volume::interp). fetch(x, y, z) returns the float tsdf of a voxel.
+template <class Fetch>
+HF_ALWAYS_INLINE float volume_interp(const Fetch& fetch, int n, float inv_voxel, const Vec3f& p) {
+  const float sx = p.x * inv_voxel - 0.5f, sy = p.y * inv_voxel - 0.5f, sz = p.z * inv_voxel - 0.5f;
+  const float bx = std::floor(sx), by = std::floor(sy), bz = std::floor(sz);
+  const int ix = static_cast<int>(bx), iy = static_cast<int>(by), iz = static_cast<int>(bz);
+  const int x0 = std::clamp(ix, 0, n - 1), x1 = std::clamp(ix + 1, 0, n - 1);
+  const int y0 = std::clamp(iy, 0, n - 1), y1 = std::clamp(iy + 1, 0, n - 1);
+  const int z0 = std::clamp(iz, 0, n - 1), z1 = std::clamp(iz + 1, 0, n - 1);
+  const float c[2][2][2] = {{{fetch(x0, y0, z0), fetch(x1, y0, z0)}, {fetch(x0, y1, z0), fetch(x1, y1, z0)}},
+                            {{fetch(x0, y0, z1), fetch(x1, y0, z1)}, {fetch(x0, y1, z1), fetch(x1, y1, z1)}}};
+  return trilinear(c, sx - bx, sy - by, sz - bz);
+}
+
+/// Unnormalised tsdf gradient by central differences of the interpolated field, one voxel apart.
+template <class Fetch>
+inline Vec3f volume_gradient(const Fetch& fetch, int n, float inv_voxel, float voxel, const Vec3f& p) {
+  auto at = [&](float dx, float dy, float dz) { return volume_interp(fetch, n, inv_voxel, Vec3f{p.x + dx, p.y + dy, p.z + dz}); };
+  return {at(voxel, 0, 0) - at(-voxel, 0, 0), at(0, voxel, 0) - at(0, -voxel, 0), at(0, 0, voxel) - at(0, 0, -voxel)};
+}
+
+/// Ray parameter interval [t_near, t_far] of origin + t dir inside the box [0, size]^3, clipped
+/// to [near, far] (slab method). Returns false when empty.
+inline bool ray_box(const Vec3f& origin, const Vec3f& dir, float size, float near, float far, float& t_near,
+                    float& t_far) {
+  const float o[3] = {origin.x, origin.y, origin.z}, d[3] = {dir.x, dir.y, dir.z};
+  t_near = near;
+  t_far = far;
+  for (int a = 0; a < 3; ++a) {
+    if (d[a] == 0.0f) {
+      if (o[a] < 0 || o[a] > size) return false;
+      continue;
+    }
+    const float inv = 1.0f / d[a];
+    float t0 = -o[a] * inv, t1 = (size - o[a]) * inv;
+    if (t0 > t1) std::swap(t0, t1);
+    t_near = std::max(t_near, t0);
+    t_far = std::min(t_far, t1);
+  }
+  return t_near < t_far;
+}
+
+/// Marches origin + t dir from t_near: large steps while tsdf >= 0.8 (far from any surface),
+/// then fine steps, until the sign changes from + to -; the crossing is interpolated linearly
+/// between the last two samples. Returns t of the hit, or a negative value for no hit.
+template <class Interp>
+inline float raycast_march(const Interp& interp, const Vec3f& origin, const Vec3f& dir, float t_near, float t_far,
+                           float fine_step, float coarse_step) {
+  float t = t_near;
+  float f_t = interp(origin + dir * t);
+  if (!(f_t > 0)) return -1.0f;  // starting inside or behind a surface: no visible crossing
+  float step = f_t < 0.8f ? fine_step : coarse_step;
+  for (t += step; t < t_far; t += step) {
+    const float f_tt = interp(origin + dir * t);
+    if (f_tt < 0) return t + step * f_tt / (f_t - f_tt);
+    if (f_tt < 0.8f) step = fine_step;
+    f_t = f_tt;
+  }
+  return -1.0f;
+}
+
+}  // namespace hf

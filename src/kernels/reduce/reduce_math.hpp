@@ -1,0 +1,27 @@
+#pragma once
+// Accumulation of the ICP normal equations (SLAMBench reduceKernel, SPEC reduce).
+
+namespace hf {
+
+/// Adds one pixel's track result to the 32 sums: [0] e^2, [1..6] J^T e, [7..27] upper triangle of
+/// J^T J row by row, [28] inliers, [29] too far (-4), [30] normal mismatch (-5), [31] other failures.
+template <class Acc, class T>
+inline void reduce_accumulate(Acc (&s)[32], int result, T error, const T (&J)[6]) {
+  if (result < 1) {
+    if (result == -4) s[29] += Acc(1);
+    else if (result == -5) s[30] += Acc(1);
+    else s[31] += Acc(1);
+    return;
+  }
+  const Acc e = Acc(error);
+  Acc j[6];
+  for (int i = 0; i < 6; ++i) j[i] = Acc(J[i]);
+  s[0] += e * e;
+  for (int i = 0; i < 6; ++i) s[1 + i] += e * j[i];
+  int k = 7;
+  for (int r = 0; r < 6; ++r)
+    for (int c = r; c < 6; ++c) s[k++] += j[r] * j[c];
+  s[28] += Acc(1);
+}
+
+}  // namespace hf

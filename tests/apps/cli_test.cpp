@@ -1,0 +1,165 @@
+// The CLI contract: flags, exit statuses (0 ok, 2 usage, 1 bad input), messages, output files.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Result {
+  int status = -1;
+  std::string output;  // stdout + stderr
+};
+
+Result hlsfusion(const std::string& args) {
+  const std::string cmd = std::string(HF_CLI_PATH) + " " + args + " 2>&1";
+  Result r;
+  FILE* p = popen(cmd.c_str(), "r");
+  if (!p) return r;
+  char buf[4096];
+  size_t n;
+  while ((n = fread(buf, 1, sizeof buf, p)) > 0) r.output.append(buf, n);
+  const int st = pclose(p);
+  r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+  return r;
+}
+
+class Cli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("hf_cli_" + std::to_string(::getpid()) + "_" +
+                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  std::string path(const std::string& name) const { return (dir_ / name).string(); }
+  static std::string trajectory() { return std::string(HF_SHARED_DIR) + "/data/icl_nuim_lr2.gt.freiburg"; }
+  // Small and quick: 80x60 compute size, 64^3 voxels.
+  static std::string small() { return " --ratio 8 --volume-resolution 64 --quiet --trajectory " + trajectory(); }
+  fs::path dir_;
+};
+
+TEST_F(Cli, NoSubcommandIsAUsageError) { EXPECT_EQ(hlsfusion("").status, 2); }
+
+TEST_F(Cli, HelpSucceeds) {
+  const Result r = hlsfusion("run --help");
+  EXPECT_EQ(r.status, 0);
+  EXPECT_NE(r.output.find("--volume-resolution"), std::string::npos);
+}
+
+TEST_F(Cli, RunNeedsExactlyOneSource) {
+  const Result r = hlsfusion("run --out " + path("o"));
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.output.find("--synthetic"), std::string::npos) << r.output;
+}
+
+TEST_F(Cli, MissingDatasetNamesThePath) {
+  const Result r = hlsfusion("run --dataset " + path("nowhere") + " --out " + path("o"));
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.output.find(path("nowhere")), std::string::npos) << r.output;
+}
+
+TEST_F(Cli, ImpossibleParametersAreNamed) {
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"--ratio 3", "ratio"},
+      {"--volume-resolution 0", "volume-resolution"},
+      {"--mu -0.1", "mu"},
+      {"--volume-size 0", "volume-size"},
+      {"--tracking-rate 0", "tracking-rate"},
+  };
+  for (const auto& [flags, word] : cases) {
+    const Result r = hlsfusion("run --synthetic --frames 2 --quiet --out " + path("o") + " " + flags +
+                               " --trajectory " + trajectory());
+    EXPECT_EQ(r.status, 1) << flags << ": " << r.output;
+    EXPECT_NE(r.output.find(word), std::string::npos) << flags << ": " << r.output;
+  }
+}
+
+TEST_F(Cli, MalformedFlagValuesAreUsageErrors) {
+  for (const std::string flags : {"--camera 1,2,3", "--camera a,b,c,d", "--init-pose 0.5,x,0", "--schedule turbo",
+                                  "--frames -3", "--depth-scale 0"}) {
+    const Result r = hlsfusion("run --synthetic --quiet --out " + path("o") + " " + flags);
+    EXPECT_EQ(r.status, 2) << flags << ": " << r.output;
+  }
+}
+
+TEST_F(Cli, BadConfigFilesAreNamed) {
+  const Result missing = hlsfusion("run --synthetic --quiet --out " + path("o") + " --config " + path("none.json"));
+  EXPECT_EQ(missing.status, 1);
+  EXPECT_NE(missing.output.find("none.json"), std::string::npos) << missing.output;
+  std::ofstream(path("bad.json")) << "{\"volume_resolution\": 128, \"no_such_key\": 1}";
+  const Result unknown = hlsfusion("run --synthetic --quiet --out " + path("o") + " --config " + path("bad.json"));
+  EXPECT_EQ(unknown.status, 1);
+  EXPECT_NE(unknown.output.find("no_such_key"), std::string::npos) << unknown.output;
+  std::ofstream(path("broken.json")) << "{\"volume_resolution\": ";
+  const Result broken = hlsfusion("run --synthetic --quiet --out " + path("o") + " --config " + path("broken.json"));
+  EXPECT_EQ(broken.status, 1);
+  EXPECT_NE(broken.output.find("broken.json"), std::string::npos) << broken.output;
+}
+
+TEST_F(Cli, ConfigFileValuesAreUsedAndFlagsOverrideThem) {
+  std::ofstream(path("c.json")) << "{\"volume_resolution\": 32, \"mu_m\": 0.2, \"tracking_rate\": 1}";
+  const Result r = hlsfusion("run --synthetic --frames 3 --no-renders --out " + path("o") + small() +
+                             " --config " + path("c.json") + " --mu 0.15");
+  ASSERT_EQ(r.status, 0) << r.output;
+  std::ifstream in(path("o/summary.json"));
+  const auto j = nlohmann::json::parse(in);
+  EXPECT_EQ(j["config"]["volume_resolution"], 64);  // flag beats file
+  EXPECT_EQ(j["config"]["tracking_rate"], 1);       // file beats default
+  EXPECT_FLOAT_EQ(j["config"]["mu_m"].get<float>(), 0.15f);
+}
+
+TEST_F(Cli, SyntheticRunWritesEveryOutput) {
+  const Result r = hlsfusion("run --synthetic --frames 8 --out " + path("o") + small());
+  ASSERT_EQ(r.status, 0) << r.output;
+  for (const char* f : {"trajectory.tum", "summary.json", "mesh.ply", "render_final.png", "render_birdseye.png",
+                        "trajectory_top.png"})
+    EXPECT_TRUE(fs::exists(path(std::string("o/") + f))) << f;
+  std::ifstream in(path("o/summary.json"));
+  const auto j = nlohmann::json::parse(in);
+  for (const char* k : {"frames", "tracked_frames", "integrated_frames", "fps", "kernel_ms", "schedule", "config",
+                        "ate_rmse_m", "ate_mean_m", "ate_median_m", "ate_max_m", "rpe_trans_m", "rpe_rot_deg"})
+    EXPECT_TRUE(j.contains(k)) << k;
+  EXPECT_EQ(j["frames"], 8);
+  EXPECT_EQ(j["schedule"]["raycast"], "ref");
+  EXPECT_TRUE(j["kernel_ms"].contains("bilateral_filter"));
+  std::ifstream traj(path("o/trajectory.tum"));
+  int lines = 0;
+  for (std::string l; std::getline(traj, l);) lines += !l.empty() && l[0] != '#';
+  EXPECT_EQ(lines, 8);
+}
+
+TEST_F(Cli, SynthThenRunOnTheTumFolderThenEval) {
+  ASSERT_EQ(hlsfusion("synth --frames 6 --out " + path("tum") + " --trajectory " + trajectory()).status, 0);
+  const Result r = hlsfusion("run --dataset " + path("tum") + " --out " + path("o") +
+                             " --ratio 8 --volume-resolution 64 --quiet --init-pose 0.5,0.5,0.15");
+  ASSERT_EQ(r.status, 0) << r.output;
+  const Result e =
+      hlsfusion("eval --estimate " + path("o/trajectory.tum") + " --groundtruth " + path("tum/groundtruth.txt") +
+                " --json " + path("e.json"));
+  ASSERT_EQ(e.status, 0) << e.output;
+  std::ifstream in(path("e.json"));
+  const auto j = nlohmann::json::parse(in);
+  EXPECT_EQ(j["matched"], 6);
+  EXPECT_LT(j["ate_rmse_m"].get<double>(), 0.05);
+}
+
+TEST_F(Cli, EvalRejectsMalformedTrajectories) {
+  std::ofstream(path("bad.txt")) << "0 1 2 3 0 0 0 1\n1 1 2 oops 0 0 0 1\n";
+  const Result r = hlsfusion("eval --estimate " + path("bad.txt") + " --groundtruth " + trajectory());
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.output.find("bad.txt:2"), std::string::npos) << r.output;
+}
+
+TEST_F(Cli, InitPoseAutoRuns) {
+  const Result r = hlsfusion("run --synthetic --frames 4 --no-renders --init-pose auto --out " + path("o") + small());
+  ASSERT_EQ(r.status, 0) << r.output;
+}
+
+}  // namespace

@@ -1,0 +1,116 @@
+// End-to-end tests of the KinectFusion loop on the synthetic room sequence.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <random>
+
+#include "eval/trajectory_error.hpp"
+#include "hlsfusion/pipeline.hpp"
+#include "support/synthetic_fixture.hpp"
+
+namespace hf {
+namespace {
+
+struct RunResult {
+  Trajectory trajectory;
+  int tracked = 0, track_attempts_after_bootstrap = 0, tracked_after_bootstrap = 0;
+};
+
+RunResult run_frames(io::Dataset& data, Config cfg, size_t n) {
+  Pipeline p(cfg);
+  RunResult r;
+  for (size_t i = 0; i < n; ++i) {
+    const DepthFrame f = data.frame(i);
+    const FrameResult fr = p.process(f);
+    EXPECT_TRUE(fr.pose.allFinite()) << "frame " << i;
+    r.trajectory.push_back({f.timestamp_s, fr.pose.cast<double>()});
+    r.tracked += fr.track.ok;
+    // Frames 0..3 have no model to track against yet (raycast starts at frame 3).
+    if (i >= 4 && fr.track.ran) {
+      ++r.track_attempts_after_bootstrap;
+      r.tracked_after_bootstrap += fr.track.ok;
+    }
+  }
+  return r;
+}
+
+TEST(Pipeline, StaticCameraStaysWithinOneMillimetre) {
+  io::SyntheticDataset lr2(test::synthetic_options(false));
+  const std::string path =
+      (std::filesystem::temp_directory_path() / ("hf_static_" + std::to_string(::getpid()) + ".txt")).string();
+  test::write_static_trajectory(path, 30, lr2.info().ground_truth[0]);
+  io::SyntheticDataset data(test::synthetic_options(true, path));  // noisy sensor, still camera
+  Config cfg = test::config_for(data.info());
+  cfg.tracking_rate = cfg.integration_rate = 1;
+  const RunResult r = run_frames(data, cfg, 30);
+  std::filesystem::remove(path);
+  const Eigen::Vector3d start = r.trajectory.front().pose.topRightCorner<3, 1>();
+  for (const auto& tp : r.trajectory) {
+    EXPECT_LT((tp.pose.topRightCorner<3, 1>() - start).norm(), 1e-3) << "t=" << tp.timestamp_s;
+    const Eigen::AngleAxisd rot(Eigen::Matrix3d(tp.pose.topLeftCorner<3, 3>()));
+    EXPECT_LT(rot.angle(), 1e-3) << "t=" << tp.timestamp_s;
+  }
+  EXPECT_EQ(r.tracked_after_bootstrap, r.track_attempts_after_bootstrap);
+}
+
+TEST(Pipeline, NoiseFreeShortRunTracksEveryFrame) {
+  io::SyntheticDataset data(test::synthetic_options(false));
+  Config cfg = test::config_for(data.info());
+  cfg.tracking_rate = cfg.integration_rate = 1;
+  const RunResult r = run_frames(data, cfg, 40);
+  EXPECT_EQ(r.tracked_after_bootstrap, r.track_attempts_after_bootstrap);
+  EXPECT_EQ(r.track_attempts_after_bootstrap, 36);
+  const eval::AteResult a = eval::ate(r.trajectory, data.info().ground_truth);
+  EXPECT_EQ(a.matched, 40u);
+  EXPECT_LT(a.rmse_m, 0.01);
+}
+
+TEST(Pipeline, GarbageFramesRevertThePoseAndTheRunGoesOn) {
+  io::SyntheticDataset data(test::synthetic_options(true));
+  Config cfg = test::config_for(data.info());
+  cfg.tracking_rate = cfg.integration_rate = 1;
+  Pipeline p(cfg);
+  for (size_t i = 0; i < 8; ++i) p.process(data.frame(i));
+  const Pose before = p.pose();
+  std::mt19937 rng(7);
+  std::uniform_int_distribution<int> any(0, 65535);
+  for (int g = 0; g < 6; ++g) {
+    DepthFrame f = data.frame(8);
+    for (auto& d : f.depth.data) d = g < 3 ? 0 : static_cast<uint16_t>(any(rng));  // all zero, then pure noise
+    const FrameResult r = p.process(f);
+    EXPECT_TRUE(r.track.ran);
+    EXPECT_FALSE(r.track.ok) << "garbage frame " << g;
+    EXPECT_FALSE(r.integrate.ran) << "garbage frame " << g;
+    EXPECT_TRUE(r.pose.allFinite());
+    EXPECT_TRUE(r.pose.isApprox(before, 0)) << "garbage frame " << g << " moved the pose";
+  }
+  int tracked = 0;
+  for (size_t i = 8; i < 14; ++i) tracked += p.process(data.frame(i)).track.ok;
+  EXPECT_EQ(tracked, 6) << "tracking did not recover after the garbage";
+}
+
+TEST(Pipeline, RejectsFramesOfTheWrongSize) {
+  Config cfg;
+  Pipeline p(cfg);
+  DepthFrame f;
+  f.depth = Image<uint16_t>(320, 240, 1000);
+  EXPECT_THROW(p.process(f), InputError);
+}
+
+TEST(Pipeline, RejectsImpossibleConfigs) {
+  Config c;
+  c.volume_resolution = 0;
+  EXPECT_THROW(Pipeline{c}, InputError);
+  c = Config();
+  c.mu_m = -0.1f;
+  EXPECT_THROW(Pipeline{c}, InputError);
+  c = Config();
+  c.compute_ratio = 3;
+  EXPECT_THROW(Pipeline{c}, InputError);
+  c = Config();
+  c.input_width = 100;  // ratio 2 -> 50, not divisible by 4 for the pyramid
+  EXPECT_THROW(Pipeline{c}, InputError);
+}
+
+}  // namespace
+}  // namespace hf
