@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -38,6 +39,12 @@ std::vector<float> parse_numbers(const std::string& text, size_t n, const std::s
   if (out.size() != n)
     throw UsageError(flag + ": expected " + std::to_string(n) + " comma-separated numbers, got '" + text + "'");
   return out;
+}
+
+size_t frames_to_process(long long requested, bool given, size_t available) {
+  if (given && requested <= 0) throw UsageError("--frames must be a positive number of frames (got " + std::to_string(requested) + ")");
+  if (!given) return available;
+  return std::min(static_cast<size_t>(requested), available);
 }
 
 void make_directory(const std::string& dir) {

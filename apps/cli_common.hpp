@@ -14,6 +14,10 @@ struct UsageError : std::runtime_error {
 /// Parses "a,b,c" into exactly n finite numbers; throws UsageError naming the flag.
 std::vector<float> parse_numbers(const std::string& text, size_t n, const std::string& flag);
 
+/// Frames to process: all when `requested` is 0 (not given), else min(requested, available);
+/// throws UsageError for a negative or zero --frames.
+size_t frames_to_process(long long requested, bool given, size_t available);
+
 /// Creates the directory (and parents); throws InputError naming it.
 void make_directory(const std::string& dir);
 

@@ -3,6 +3,7 @@
 #include <CLI/CLI.hpp>
 #include <cstdint>
 #include <string>
+#include <vector>
 
 namespace hf::cli {
 
@@ -19,7 +20,7 @@ void add_source_options(CLI::App& app, SourceOptions& o, bool synthetic_only = f
 
 struct RunOptions {
   SourceOptions source;
-  size_t frames = 0;
+  long long frames = 0;  ///< 0: all
   std::string out = "hlsfusion_out";
   int ratio = 0, volume_resolution = 0, tracking_rate = 0, integration_rate = 0;
   float volume_size = 0, mu = 0;
@@ -41,9 +42,15 @@ int eval_command(const EvalOptions& o);
 struct SynthOptions {
   SourceOptions source;
   std::string out;
-  size_t frames = 0;
+  long long frames = 0;  ///< 0: all
 };
 void add_synth_command(CLI::App& app, SynthOptions& o);
 int synth_command(const SynthOptions& o);
+
+struct TableOptions {
+  std::vector<std::string> runs;
+};
+void add_table_command(CLI::App& app, TableOptions& o);
+int table_command(const TableOptions& o);
 
 }  // namespace hf::cli

@@ -23,6 +23,10 @@ int main(int argc, char** argv) {
   CLI::App* synth_cmd = app.add_subcommand("synth", "Write the synthetic sequence as a TUM RGB-D folder");
   add_synth_command(*synth_cmd, syn);
 
+  TableOptions tab;
+  CLI::App* table_cmd = app.add_subcommand("table", "Markdown table of several runs' summary.json (for README / docs)");
+  add_table_command(*table_cmd, tab);
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -37,6 +41,7 @@ int main(int argc, char** argv) {
     if (*run_cmd) return run_command(run, *run_cmd);
     if (*eval_cmd) return eval_command(ev);
     if (*synth_cmd) return synth_command(syn);
+    if (*table_cmd) return table_command(tab);
   } catch (const UsageError& e) {
     std::fprintf(stderr, "hlsfusion: %s\n", e.what());
     return 2;

@@ -75,7 +75,7 @@ int run_command(const RunOptions& o, const CLI::App& sub) {
   bool init_pose_given = false;
   Config cfg = build_config(o, sub, info, init_pose_given);
   const Schedule schedule = parse_schedule(o.schedule);
-  const size_t n = o.frames == 0 ? data->size() : std::min(o.frames, data->size());
+  const size_t n = frames_to_process(o.frames, sub.count("--frames") > 0, data->size());
   if (n == 0) throw InputError(info.path + ": the dataset has no frames");
   make_directory(o.out);
 

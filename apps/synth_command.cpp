@@ -15,10 +15,11 @@ void add_synth_command(CLI::App& app, SynthOptions& o) {
 }
 
 int synth_command(const SynthOptions& o) {
+  if (o.frames < 0) throw UsageError("--frames must be a positive number of frames");
   SourceOptions src = o.source;
   src.synthetic = true;
   auto data = open_source(src);
-  const size_t n = o.frames == 0 ? data->size() : std::min(o.frames, data->size());
+  const size_t n = frames_to_process(o.frames, o.frames != 0, data->size());
   make_directory(o.out);
   Progress progress(n, true);
   io::write_tum_folder(o.out, *data, n, [&](size_t i, size_t total) { progress.update(i + 1, "writing " + std::to_string(total) + " frames"); });

@@ -16,6 +16,12 @@ constexpr int kRes = 128;
 constexpr float kSize = 4.0f;
 constexpr double kVoxel = kSize / kRes;  // 3.125 cm
 constexpr double kHalfVoxel = 0.5 * kVoxel;
+// The TSDF of a fronto-parallel wall is linear along each ray inside the band, so the linearly
+// interpolated crossing is exact up to rounding (measured 2e-5 m): far tighter than half a voxel.
+constexpr double kFrontoTol = 1e-3;
+// A slanted wall adds integrate's nearest-pixel depth lookup (a staircase; measured 2.5 mm).
+constexpr double kSlantedTol = 6e-3;
+static_assert(kFrontoTol < kHalfVoxel && kSlantedTol < kHalfVoxel, "tighter than the half-voxel bound");
 
 /// Camera at the volume's (0.5, 0.5, 0) looking along +z, as the pipeline starts.
 Eigen::Matrix4d start_camera() { return translation(2, 2, 0); }
@@ -184,7 +190,7 @@ TEST_P(RaycastPlane, RecoversFrontoParallelPlane) {
       EXPECT_NEAR(v.y, 2 + (y - K.cy) / K.fy * v.z, 1e-4) << "at (" << x << ", " << y << ")";
       if (!interior(x, y)) continue;
       ++checked;
-      ASSERT_NEAR(v.z, 1.5, kHalfVoxel) << "at (" << x << ", " << y << ")";
+      ASSERT_NEAR(v.z, 1.5, kFrontoTol) << "at (" << x << ", " << y << ")";
       ASSERT_LT((to_eigen(n) - Eigen::Vector3d(0, 0, -1)).norm(), 1e-2)
           << "normal (" << n.x << ", " << n.y << ", " << n.z << ") at (" << x << ", " << y << ")";
     }
@@ -204,7 +210,7 @@ TEST_P(RaycastPlane, FindsPlaneFromShiftedPose) {
       // Well inside the region the first camera observed (x in [1, 3] at 1.5 m).
       if (!valid_normal(r.normal(x, y)) || !interior(x, y) || v.x < 1.2f || v.x > 2.8f) continue;
       ++checked;
-      ASSERT_NEAR(v.z, 1.5, kHalfVoxel) << "at (" << x << ", " << y << ")";
+      ASSERT_NEAR(v.z, 1.5, kFrontoTol) << "at (" << x << ", " << y << ")";
       EXPECT_NEAR(v.x, 2.1 + (x - k320().cx) / k320().fx * v.z, 1e-4) << "at (" << x << ", " << y << ")";
     }
   }
@@ -231,7 +237,7 @@ TEST_P(RaycastPlane, RecoversSlantedPlane) {
       if (!valid_normal(r.normal(x, y)) || !interior(x, y)) continue;
       ++checked;
       const Eigen::Vector3d v = to_eigen(r.vertex(x, y));
-      ASSERT_LT(std::fabs(n.dot(v - p0)), kHalfVoxel) << "at (" << x << ", " << y << ")";
+      ASSERT_LT(std::fabs(n.dot(v - p0)), kSlantedTol) << "at (" << x << ", " << y << ")";
       const double err = (to_eigen(r.normal(x, y)) - n).norm();
       sum_err += err;
       over_01 += err > 0.1;

@@ -7,11 +7,17 @@
 #include <Eigen/Geometry>
 #include <cmath>
 #include <limits>
+#include <ostream>
 #include <string>
 #include <vector>
 
 #include "hlsfusion/kernels.hpp"
 #include "hlsfusion/types.hpp"
+
+namespace hf {
+/// gtest prints a schedule parameter by name (found by ADL).
+inline void PrintTo(Schedule s, std::ostream* os) { *os << schedule_name(s); }
+}  // namespace hf
 
 namespace hf::test {
 
@@ -142,6 +148,5 @@ inline Eigen::Matrix4d rotation(double angle_rad, const Eigen::Vector3d& axis) {
 
 inline Pose to_pose(const Eigen::Matrix4d& m) { return m.cast<float>(); }
 
-inline bool all_finite(const Pose& p) { return p.allFinite(); }
 
 }  // namespace hf::test

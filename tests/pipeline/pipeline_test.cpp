@@ -38,10 +38,16 @@ TEST(Pipeline, StaticCameraStaysWithinOneMillimetre) {
   io::SyntheticDataset lr2(test::synthetic_options(false));
   const std::string path =
       (std::filesystem::temp_directory_path() / ("hf_static_" + std::to_string(::getpid()) + ".txt")).string();
-  test::write_static_trajectory(path, 30, lr2.info().ground_truth[0]);
+  // A view across the room at ~2 m mean depth (frame 800), where Kinect noise is moderate.
+  test::write_static_trajectory(path, 30, lr2.info().ground_truth[800]);
   io::SyntheticDataset data(test::synthetic_options(true, path));  // noisy sensor, still camera
   Config cfg = test::config_for(data.info());
   cfg.tracking_rate = cfg.integration_rate = 1;
+  // 1.6 cm voxels (4 m volume, the view's frustum fits with the camera at the front face): with
+  // the default 3 cm voxels the model's own discretisation error is ~1 mm (measured 1.2 mm after
+  // 30 frames, also without noise), which would hide what this test is about.
+  cfg.volume_size_m = 4.0f;
+  cfg.init_pose = Eigen::Vector3f(0.5f, 0.5f, 0.0f);
   const RunResult r = run_frames(data, cfg, 30);
   std::filesystem::remove(path);
   const Eigen::Vector3d start = r.trajectory.front().pose.topRightCorner<3, 1>();

@@ -1,10 +1,8 @@
 // Depth rendering of the synthetic room. Each pixel's ray is sphere-traced through the
-// primitives whose oriented bounds it crosses; a per-frame screen-space cull (16x16 tiles) keeps
+// primitives whose oriented bounds it crosses; a per-frame screen-space cull (8x8 tiles) keeps
 // that list short, and the room shell (an axis-aligned box with recesses) is intersected
 // analytically. The Kinect noise model then perturbs or removes the exact depth.
 #include "io/synthetic/renderer.hpp"
-
-#include <omp.h>
 
 #include <algorithm>
 #include <cmath>
@@ -140,8 +138,9 @@ bool inside(const Eigen::Vector3f& lo, const Eigen::Vector3f& hi, const Eigen::V
 
 class FrameRenderer {
  public:
-  FrameRenderer(const SyntheticScene::Impl& scene, const SyntheticOptions& opts, const Pose& pose, uint64_t key)
-      : scene_(scene), opts_(opts), frame_key_(frame_key(opts.noise.seed, key)) {
+  FrameRenderer(const SyntheticScene::Impl& scene, const SyntheticOptions& opts, const Pose& pose, uint64_t key,
+                bool brute_force)
+      : scene_(scene), opts_(opts), frame_key_(frame_key(opts.noise.seed, key)), brute_force_(brute_force) {
     rc_ = pose.topLeftCorner<3, 3>();
     oc_ = pose.topRightCorner<3, 1>();
     projector_ = oc_ + rc_ * Eigen::Vector3f(opts.noise.baseline_m, 0, 0);
@@ -238,6 +237,14 @@ class FrameRenderer {
       f.a0 = (f.u0 - k.cx) / k.fx;
       f.a1 = (f.u1 - k.cx) / k.fx;
     }
+    if (brute_force_) {  // every primitive is a candidate for every ray
+      for (FramePrim& f : frame_prims_) {
+        f.u0 = f.v0 = f.a0 = -kInf;
+        f.u1 = f.v1 = f.a1 = f.inv_z1 = kInf;
+        f.inv_z0 = 0.0f;
+        f.visible = true;
+      }
+    }
 
     // Camera rays: primitives whose projected bound covers the tile. Projector rays from a pixel
     // can only meet a primitive whose bound, widened towards the far side of the baseline by its
@@ -246,8 +253,8 @@ class FrameRenderer {
     build_tile_lists([](const FramePrim& f, float& u0, float& u1) { u0 = f.u0, u1 = f.u1; }, camera_tiles_);
     build_tile_lists(
         [&](const FramePrim& f, float& u0, float& u1) {
-          u0 = f.u0 - k.fx * bp * f.inv_z1;
-          u1 = f.u1 + k.fx * bn * f.inv_z1;
+          u0 = bp > 0.0f ? f.u0 - k.fx * bp * f.inv_z1 : f.u0;
+          u1 = bn > 0.0f ? f.u1 + k.fx * bn * f.inv_z1 : f.u1;
         },
         shadow_tiles_);
   }
@@ -457,6 +464,7 @@ class FrameRenderer {
   const SyntheticScene::Impl& scene_;
   const SyntheticOptions& opts_;
   uint64_t frame_key_;  ///< noise key of this frame (counter_rng.hpp)
+  bool brute_force_;
   Eigen::Matrix3f rc_;
   Eigen::Vector3f oc_, projector_;
   int ntx_ = 0, nty_ = 0;
@@ -469,8 +477,8 @@ class FrameRenderer {
 }  // namespace
 
 Image<uint16_t> render_depth(const SyntheticScene& scene, const SyntheticOptions& opts, const Pose& camera_to_world,
-                             uint64_t noise_key, RenderStats* stats) {
-  FrameRenderer renderer(scene.impl(), opts, camera_to_world, noise_key);
+                             uint64_t noise_key, RenderStats* stats, bool brute_force) {
+  FrameRenderer renderer(scene.impl(), opts, camera_to_world, noise_key, brute_force);
   Image<uint16_t> out;
   RenderStats s;
   renderer.render(out, s);

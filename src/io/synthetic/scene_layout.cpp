@@ -13,7 +13,7 @@ constexpr float kFloorY = 1.3f;     // world y of the floor (y points down)
 constexpr float kCeilingY = -1.5f;  // world y of the ceiling
 constexpr float kWallX = 2.6f;      // side walls at x = -+kWallX
 constexpr float kBackZ = -3.0f;     // wall behind the camera's start
-constexpr float kFrontZ = 2.0f;     // wall the camera first looks at
+constexpr float kFrontZ = 1.6f;     // wall the camera first looks at (3.85 m: inside a 4 m raycast)
 
 /// World y of a height above the floor.
 float up(float h) { return kFloorY - h; }
@@ -146,36 +146,36 @@ void build_living_room(SyntheticScene::Impl& s) {
   for (float x : {-0.23f, 0.23f})
     for (float z : {-0.45f, 0.45f}) b.post(x, z, 0.02f, 0.0f, 0.41f);
 
-  b.object("round side table", {-2.2f, 0.0f, 1.3f});
+  b.object("round side table", {-2.2f, 0.0f, 1.28f});
   b.post(0, 0, 0.18f, 0.0f, 0.03f);
   b.post(0, 0, 0.03f, 0.03f, 0.55f);
   b.post(0, 0, 0.28f, 0.55f, 0.58f);
   b.sphere({0.05f, up(0.66f), 0.02f}, 0.08f);
 
-  b.object("floor lamp", {-1.55f, 0.0f, 1.7f});
+  b.object("floor lamp", {-1.55f, 0.0f, 1.32f});
   b.post(0, 0, 0.16f, 0.0f, 0.03f);
   b.post(0, 0, 0.015f, 0.03f, 1.55f);
   b.sphere({0, up(1.7f), 0}, 0.2f);
 
   b.object("wall shelf");
-  b.slab(-kWallX, -2.35f, 1.55f, 1.575f, 0.95f, 1.85f);
-  b.slab(-kWallX, -2.35f, 1.95f, 1.975f, 0.95f, 1.85f);
-  b.slab(-kWallX, -2.4f, 1.575f, 1.8f, 1.05f, 1.2f);
-  b.box({-2.5f, up(1.7f), 1.45f}, {0.16f, 0.25f, 0.2f}, 30.0f);
-  b.sphere({-2.47f, up(2.075f), 1.6f}, 0.1f);
+  b.slab(-kWallX, -2.35f, 1.55f, 1.575f, 0.6f, 1.5f);
+  b.slab(-kWallX, -2.35f, 1.95f, 1.975f, 0.6f, 1.5f);
+  b.slab(-kWallX, -2.4f, 1.575f, 1.8f, 0.7f, 0.85f);
+  b.box({-2.5f, up(1.7f), 1.1f}, {0.16f, 0.25f, 0.2f}, 30.0f);
+  b.sphere({-2.47f, up(2.075f), 1.25f}, 0.1f);
 
   b.object("picture above the sofa");
   picture(b, 0, -kWallX, 1.0f, -0.7f, 0.3f, 1.25f, 1.85f);
   b.object("picture on the right wall");
-  picture(b, 0, kWallX, -1.0f, 0.45f, 1.3f, 1.3f, 1.9f);
+  picture(b, 0, kWallX, -1.0f, 0.35f, 1.2f, 1.3f, 1.9f);
   b.object("picture on the back wall");
   picture(b, 2, kBackZ, 1.0f, -2.1f, -1.2f, 1.2f, 1.8f);
 
   b.object("TV cabinet");
-  b.slab(-1.1f, 0.5f, 0.1f, 0.5f, 1.6f, kFrontZ);
+  b.slab(-1.1f, 0.5f, 0.1f, 0.5f, kFrontZ - 0.4f, kFrontZ);
   for (float x : {-1.05f, 0.45f})
-    for (float z : {1.65f, 1.95f}) b.post(x, z, 0.025f, 0.0f, 0.1f);
-  b.slab(-0.6f, 0.0f, 0.5f, 0.58f, 1.7f, 1.8f);
+    for (float z : {kFrontZ - 0.35f, kFrontZ - 0.05f}) b.post(x, z, 0.025f, 0.0f, 0.1f);
+  b.slab(-0.6f, 0.0f, 0.5f, 0.58f, kFrontZ - 0.3f, kFrontZ - 0.2f);
 
   b.object("TV");
   b.slab(-0.9f, 0.3f, 0.85f, 1.55f, kFrontZ - 0.06f, kFrontZ);
@@ -183,16 +183,16 @@ void build_living_room(SyntheticScene::Impl& s) {
   b.object("front wall panels");
   for (float x0 : {0.85f, 1.4f, 1.95f}) b.slab(x0, x0 + 0.5f, 0.15f, 0.95f, kFrontZ - 0.015f, kFrontZ);
 
-  b.object("dining table", {1.45f, 0.0f, 0.9f});
-  b.slab(-0.4f, 0.4f, 0.71f, 0.75f, -0.7f, 0.7f);
+  b.object("dining table", {1.45f, 0.0f, 0.75f});
+  b.slab(-0.4f, 0.4f, 0.71f, 0.75f, -0.6f, 0.6f);
   for (float x : {-0.34f, 0.34f})
-    for (float z : {-0.62f, 0.62f}) b.post(x, z, 0.025f, 0.0f, 0.71f);
+    for (float z : {-0.52f, 0.52f}) b.post(x, z, 0.025f, 0.0f, 0.71f);
 
-  b.object("chair (east, front)", {2.1f, 0.0f, 0.55f}, -80.0f);
+  b.object("chair (east, front)", {2.1f, 0.0f, 0.45f}, -80.0f);
   chair(b);
-  b.object("chair (east, back)", {2.1f, 0.0f, 1.25f}, -100.0f);
+  b.object("chair (east, back)", {2.1f, 0.0f, 1.1f}, -100.0f);
   chair(b);
-  b.object("chair (west)", {0.85f, 0.0f, 1.2f}, 105.0f);
+  b.object("chair (west)", {0.85f, 0.0f, 1.05f}, 105.0f);
   chair(b);
 
   b.object("bookshelf");
@@ -237,14 +237,14 @@ void build_living_room(SyntheticScene::Impl& s) {
   b.sphere({2.15f, up(1.2f), -2.55f}, 0.2f);
 
   b.object("ramp");
-  b.box({-0.3f, up(0.0f), 1.0f}, {0.6f, 0.12f, 0.9f}, 25.0f, 18.0f);
+  b.box({-0.45f, up(0.0f), 0.7f}, {0.5f, 0.12f, 0.7f}, 25.0f, 18.0f);
 
   b.object("ceiling beam");
   b.slab(-kWallX, kWallX, 2.6f, 2.8f, -0.95f, -0.75f);
 
   b.object("pendant lamp");
-  b.post(1.45f, 0.9f, 0.006f, 2.2f, 2.8f);
-  b.sphere({1.45f, up(2.1f), 0.9f}, 0.16f);
+  b.post(1.45f, 0.75f, 0.006f, 2.2f, 2.8f);
+  b.sphere({1.45f, up(2.1f), 0.75f}, 0.16f);
 }
 
 }  // namespace hf::io::synth

@@ -32,7 +32,7 @@ class SyntheticScene {
 struct NoiseModel {
   bool enabled = true;
   uint64_t seed = 42;
-  float disparity_sigma_px = 1.0f / 6.0f;  ///< Gaussian disparity noise (SPEC: 1/6 px still tracks)
+  float disparity_sigma_px = 1.0f / 18.0f; ///< Gaussian disparity noise: Nguyen 2012's measured Kinect v1
   float disparity_quant_px = 1.0f / 8.0f;  ///< disparity quantisation step
   float baseline_m = 0.075f;               ///< projector-camera baseline
   float lateral_sigma_px = 0.0f;           ///< optional lateral jitter (see docs)

@@ -11,9 +11,9 @@ namespace hf::io {
 namespace {
 
 /// Where the first camera pose sits in the volume, as fractions of its size. The room spans
-/// x [-2.6, 2.6], y [-1.5, 1.3], z [-3.0, 2.0] (recesses to x -2.8 and z -3.12) and the camera
+/// x [-2.6, 2.6], y [-1.5, 1.3], z [-3.0, 1.6] (recesses to x -2.8 and z -3.12) and the camera
 /// starts at (0, 0, -2.25) looking along +z; with an 8 m volume, (0.5, 0.5, 0.15) maps the room
-/// to x [1.4, 6.6], y [2.5, 5.3], z [0.45, 5.45]: every wall lies inside the volume.
+/// to x [1.4, 6.6], y [2.5, 5.3], z [0.45, 5.05]: every wall lies inside the volume.
 const Eigen::Vector3f kSuggestedInitPose(0.5f, 0.5f, 0.15f);
 
 bool finite_positive(float v) { return std::isfinite(v) && v > 0.0f; }

@@ -1,0 +1,42 @@
+// `hlsfusion table`: a Markdown table of several runs' summary.json files, for README and
+// docs/RESULTS.md (scripts/results.sh regenerates both from scratch).
+#include <cstdio>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "commands.hpp"
+#include "hlsfusion/types.hpp"
+
+namespace hf::cli {
+
+void add_table_command(CLI::App& app, TableOptions& o) {
+  app.add_option("runs", o.runs, "Output directories of `hlsfusion run` (each holds summary.json)")->required();
+}
+
+int table_command(const TableOptions& o) {
+  std::printf("| run | frames | tracked | integrated | compute size | volume | rates (track/integrate) | ATE rmse [m] | ATE max [m] | recon mean [m] | FPS |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|---|\n");
+  for (const std::string& dir : o.runs) {
+    const std::string path = dir + "/summary.json";
+    std::ifstream in(path);
+    if (!in) throw InputError(path + ": cannot open (is it an `hlsfusion run --out` directory?)");
+    const nlohmann::json j = nlohmann::json::parse(in, nullptr, false);
+    if (j.is_discarded() || !j.contains("config")) throw InputError(path + ": not an hlsfusion summary");
+    const auto& c = j["config"];
+    auto num = [&](const char* k, const char* fmt) {
+      char buf[64] = "n/a";
+      if (j.contains(k)) std::snprintf(buf, sizeof buf, fmt, j[k].get<double>());
+      return std::string(buf);
+    };
+    const int w = c["input_width"].get<int>() / c["compute_ratio"].get<int>();
+    const int h = c["input_height"].get<int>() / c["compute_ratio"].get<int>();
+    std::printf("| %s | %d | %d | %d | %dx%d | %d^3 / %.1f m | %d/%d | %s | %s | %s | %s |\n", dir.c_str(),
+                j["frames"].get<int>(), j["tracked_frames"].get<int>(), j["integrated_frames"].get<int>(), w, h,
+                c["volume_resolution"].get<int>(), c["volume_size_m"].get<double>(), c["tracking_rate"].get<int>(),
+                c["integration_rate"].get<int>(), num("ate_rmse_m", "%.4f").c_str(), num("ate_max_m", "%.4f").c_str(),
+                num("recon_mean_abs_m", "%.4f").c_str(), num("fps", "%.1f").c_str());
+  }
+  return 0;
+}
+
+}  // namespace hf::cli
