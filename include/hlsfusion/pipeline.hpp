@@ -66,6 +66,7 @@ class Pipeline {
   Pose pose_, initial_pose_, raycast_pose_;
   Volume volume_;
   int frame_ = 0;
+  bool have_raycast_ = false;  ///< ref maps hold a raycast of the current volume from raycast_pose_
 
   Image<float> raw_depth_;                 ///< mm2m output, feeds integrate
   std::array<Image<float>, 3> depth_pyramid_;

@@ -68,7 +68,11 @@ FrameResult Pipeline::process(const DepthFrame& frame) {
   const bool tracked = track(r);
   // SLAMBench integrates the first four frames whatever tracking says, to bootstrap the model.
   if ((tracked && frame_ % config_.integration_rate == 0) || frame_ <= 3) integrate(r);
-  if (frame_ > 2) raycast(r);
+  // SLAMBench raycasts every frame from frame 3 on; a raycast from the same pose into the same
+  // volume would give the same maps bit for bit, so it is skipped (it halves raycast time at
+  // tracking rate 2, where every other frame neither tracks nor integrates).
+  const bool model_changed = r.integrate.ran || !pose_.isApprox(raycast_pose_, 0.0f) || !have_raycast_;
+  if (frame_ > 2 && model_changed) raycast(r);
   r.pose = pose_;
   r.total_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   ++frame_;
@@ -153,6 +157,7 @@ void Pipeline::raycast(FrameResult& r) {
   hf::raycast(ref_vertex_, ref_normal_, config_.compute_width(), config_.compute_height(), volume_, K_, pose_,
               RaycastParams{config_.mu_m, config_.near_plane_m, config_.far_plane_m}, schedules_[Kernel::raycast]);
   r.raycast = {true, true};
+  have_raycast_ = true;
 }
 
 void Pipeline::render_model(Image<Vec3f>& vertex, Image<Vec3f>& normal, const Pose& pose, const Intrinsics& K,

@@ -71,6 +71,23 @@ TEST(Pipeline, NoiseFreeShortRunTracksEveryFrame) {
   EXPECT_LT(a.rmse_m, 0.01);
 }
 
+// The thesis configuration (ratio 2, 256^3 over 8 m, rates 2) on the default noisy sequence.
+// Measured (docs/RESULTS.md): ATE rmse 7.0-7.1 mm over these 240 frames for seeds 42, 7 and 1234,
+// every tracking attempt after the bootstrap accepted. The bound, 15 mm, is half a voxel
+// (31 mm voxels): beyond it the model itself would be misregistered, and it leaves room for
+// compiler/platform differences in float rounding without hiding a real regression (a broken
+// kernel gives decimetres, see the garbage-frame test).
+TEST(Pipeline, DefaultNoisyRunStaysUnderTheAteBound) {
+  io::SyntheticDataset data(test::synthetic_options(true));
+  const RunResult r = run_frames(data, test::config_for(data.info()), 240);
+  EXPECT_EQ(r.track_attempts_after_bootstrap, 118);
+  EXPECT_EQ(r.tracked_after_bootstrap, r.track_attempts_after_bootstrap);
+  const eval::AteResult a = eval::ate(r.trajectory, data.info().ground_truth);
+  EXPECT_EQ(a.matched, 240u);
+  EXPECT_LT(a.rmse_m, 0.015);
+  EXPECT_LT(a.max_m, 0.04);
+}
+
 TEST(Pipeline, GarbageFramesRevertThePoseAndTheRunGoesOn) {
   io::SyntheticDataset data(test::synthetic_options(true));
   Config cfg = test::config_for(data.info());
