@@ -49,6 +49,7 @@ int synth_command(const SynthOptions& o);
 
 struct TableOptions {
   std::vector<std::string> runs;
+  bool kernels = false;
 };
 void add_table_command(CLI::App& app, TableOptions& o);
 int table_command(const TableOptions& o);

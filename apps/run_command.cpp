@@ -107,7 +107,7 @@ int run_command(const RunOptions& o, const CLI::App& sub) {
   progress.finish();
 
   RunReport report = make_report(pipeline, stats, info, *data, o.schedule, o.no_renders, !o.quiet);
-  write_run_outputs(o.out, report, pipeline, stats, o.no_renders);
+  write_run_outputs(o.out, report, pipeline, stats, info, o.no_renders);
   print_run_summary(stdout, o.out, report);
   return 0;
 }

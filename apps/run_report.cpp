@@ -107,8 +107,10 @@ void render_birdseye(const Pipeline& p, const Trajectory& traj, Image<Vec3f>& ve
 }  // namespace
 
 void write_run_outputs(const std::string& dir, const RunReport& r, const Pipeline& p, const RunStats& s,
-                       bool no_renders) {
+                       const io::DatasetInfo& info, bool no_renders) {
   io::write_tum_trajectory(dir + "/trajectory.tum", s.trajectory);
+  // The dataset's ground truth beside the estimate, on the same clock, for `hlsfusion eval`.
+  if (!info.ground_truth.empty()) io::write_tum_trajectory(dir + "/groundtruth.tum", info.ground_truth);
   {
     std::ofstream out(dir + "/summary.json");
     if (!out) throw InputError(dir + "/summary.json: cannot write");
@@ -148,7 +150,8 @@ void print_run_summary(FILE* f, const std::string& dir, const RunReport& r) {
   std::fprintf(f, "  kernel ms/frame  ");
   for (auto it = j["kernel_ms"].begin(); it != j["kernel_ms"].end(); ++it)
     if (it.value().get<double>() >= 0.05) std::fprintf(f, " %s %.1f", it.key().c_str(), it.value().get<double>());
-  std::fprintf(f, "\n  outputs in %s/: trajectory.tum summary.json%s\n", dir.c_str(),
+  std::fprintf(f, "\n  outputs in %s/: trajectory.tum%s summary.json%s\n", dir.c_str(),
+               r.ate ? " groundtruth.tum" : "",
                r.mesh.vertices.empty() ? "" : " mesh.ply render_final.png render_birdseye.png trajectory_top.png");
 }
 

@@ -34,9 +34,10 @@ struct RunReport {
 /// Scores the run (ATE/RPE with ground truth; reconstruction error on the synthetic scene).
 RunReport make_report(const Pipeline& p, const RunStats& s, const io::DatasetInfo& info, io::Dataset& data,
                       const std::string& schedule, bool skip_mesh, bool verbose);
-/// trajectory.tum, summary.json, mesh.ply, render_final.png, render_birdseye.png, trajectory_top.png.
+/// trajectory.tum, groundtruth.tum (with ground truth), summary.json, mesh.ply, render_final.png,
+/// render_birdseye.png, trajectory_top.png.
 void write_run_outputs(const std::string& dir, const RunReport& r, const Pipeline& p, const RunStats& s,
-                       bool no_renders);
+                       const io::DatasetInfo& info, bool no_renders);
 void print_run_summary(FILE* f, const std::string& dir, const RunReport& r);
 
 }  // namespace hf::cli

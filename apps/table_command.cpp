@@ -5,23 +5,55 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.hpp"
-#include "hlsfusion/types.hpp"
+#include "hlsfusion/kernels.hpp"
 
 namespace hf::cli {
 
 void add_table_command(CLI::App& app, TableOptions& o) {
   app.add_option("runs", o.runs, "Output directories of `hlsfusion run` (each holds summary.json)")->required();
+  app.add_flag("--kernels", o.kernels, "Print mean ms per frame of every kernel instead (one column per run)");
 }
 
+namespace {
+
+nlohmann::json load_summary(const std::string& dir) {
+  const std::string path = dir + "/summary.json";
+  std::ifstream in(path);
+  if (!in) throw InputError(path + ": cannot open (is it an `hlsfusion run --out` directory?)");
+  nlohmann::json j = nlohmann::json::parse(in, nullptr, false);
+  if (j.is_discarded() || !j.contains("config") || !j.contains("kernel_ms"))
+    throw InputError(path + ": not an hlsfusion summary");
+  return j;
+}
+
+int kernel_table(const TableOptions& o) {
+  std::vector<nlohmann::json> runs;
+  for (const std::string& dir : o.runs) runs.push_back(load_summary(dir));
+  std::printf("| kernel |");
+  for (const std::string& dir : o.runs) std::printf(" %s |", dir.c_str());
+  std::printf("\n|---|");
+  for (size_t i = 0; i < o.runs.size(); ++i) std::printf("---|");
+  std::printf("\n");
+  for (int k = 0; k < kKernelCount; ++k) {
+    const char* name = kernel_name(static_cast<Kernel>(k));
+    std::printf("| %s |", name);
+    for (const auto& j : runs) std::printf(" %.2f |", j["kernel_ms"].value(name, 0.0));
+    std::printf("\n");
+  }
+  std::printf("| **frame (mean)** |");
+  for (const auto& j : runs) std::printf(" **%.1f** |", j.value("mean_frame_ms", 0.0));
+  std::printf("\n");
+  return 0;
+}
+
+}  // namespace
+
 int table_command(const TableOptions& o) {
+  if (o.kernels) return kernel_table(o);
   std::printf("| run | frames | tracked | integrated | compute size | volume | rates (track/integrate) | ATE rmse [m] | ATE max [m] | recon mean [m] | FPS |\n");
   std::printf("|---|---|---|---|---|---|---|---|---|---|---|\n");
   for (const std::string& dir : o.runs) {
-    const std::string path = dir + "/summary.json";
-    std::ifstream in(path);
-    if (!in) throw InputError(path + ": cannot open (is it an `hlsfusion run --out` directory?)");
-    const nlohmann::json j = nlohmann::json::parse(in, nullptr, false);
-    if (j.is_discarded() || !j.contains("config")) throw InputError(path + ": not an hlsfusion summary");
+    const nlohmann::json j = load_summary(dir);
     const auto& c = j["config"];
     auto num = [&](const char* k, const char* fmt) {
       char buf[64] = "n/a";

@@ -29,11 +29,10 @@ done
   echo
   "$BIN" table "${runs[@]}"
   echo
-  echo "Mean kernel time per frame [ms] (rate 1 run):"
+  echo "Mean time per frame of each kernel [ms], averaged over all frames of each run"
+  echo "(\`build/bin/hlsfusion table --kernels DIR...\`):"
   echo
-  echo '```'
-  grep -A20 '"kernel_ms"' "$OUT/synthetic_rate1/summary.json" | sed -n '2,12p'
-  echo '```'
+  "$BIN" table --kernels "${runs[@]}"
 } > docs/RESULTS.md
 echo "results: wrote docs/RESULTS.md" >&2
 cat docs/RESULTS.md

@@ -10,6 +10,10 @@ namespace hf::io {
 /// Binary little-endian PLY with vertex positions, normals and triangle faces.
 void write_ply(const std::string& path, const eval::Mesh& mesh);
 
+/// Reads the vertices (and normals, when present) of an ascii or binary_little_endian PLY whose
+/// first element is `vertex`; faces are ignored. InputError names the file and the problem.
+eval::Mesh read_ply_vertices(const std::string& path);
+
 /// Lambertian shading of a (world-frame) vertex/normal map as seen from `camera_pos_world`
 /// with a head light; invalid normals (x == kInvalidNormal) render as background.
 Image<Rgb8> shade(const Image<Vec3f>& vertex, const Image<Vec3f>& normal, const Eigen::Vector3f& camera_pos_world);

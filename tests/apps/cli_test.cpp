@@ -118,7 +118,7 @@ TEST_F(Cli, ConfigFileValuesAreUsedAndFlagsOverrideThem) {
 TEST_F(Cli, SyntheticRunWritesEveryOutput) {
   const Result r = hlsfusion("run --synthetic --frames 8 --out " + path("o") + small());
   ASSERT_EQ(r.status, 0) << r.output;
-  for (const char* f : {"trajectory.tum", "summary.json", "mesh.ply", "render_final.png", "render_birdseye.png",
+  for (const char* f : {"trajectory.tum", "groundtruth.tum", "summary.json", "mesh.ply", "render_final.png", "render_birdseye.png",
                         "trajectory_top.png"})
     EXPECT_TRUE(fs::exists(path(std::string("o/") + f))) << f;
   std::ifstream in(path("o/summary.json"));
@@ -148,6 +148,22 @@ TEST_F(Cli, SynthThenRunOnTheTumFolderThenEval) {
   const auto j = nlohmann::json::parse(in);
   EXPECT_EQ(j["matched"], 6);
   EXPECT_LT(j["ate_rmse_m"].get<double>(), 0.05);
+}
+
+TEST_F(Cli, EvalScoresARunsMeshAgainstTheSyntheticScene) {
+  ASSERT_EQ(hlsfusion("run --synthetic --frames 6 --out " + path("o") + small()).status, 0);
+  const Result e = hlsfusion("eval --estimate " + path("o/trajectory.tum") + " --groundtruth " + path("o/groundtruth.tum") +
+                             " --mesh " + path("o/mesh.ply") + " --json " + path("e.json"));
+  ASSERT_EQ(e.status, 0) << e.output;
+  std::ifstream in(path("e.json"));
+  const auto j = nlohmann::json::parse(in);
+  // 12.5 cm voxels at 64^3 over 8 m: the surface is found within a few centimetres.
+  EXPECT_GT(j["recon_completeness"].get<double>(), 0.05);
+  EXPECT_LT(j["recon_mean_abs_m"].get<double>(), 0.06);
+  std::ifstream summary(path("o/summary.json"));
+  const auto s = nlohmann::json::parse(summary);
+  // Same frame tie (first pose) as `run` uses: the two scores agree.
+  EXPECT_NEAR(j["recon_mean_abs_m"].get<double>(), s["recon_mean_abs_m"].get<double>(), 1e-6);
 }
 
 TEST_F(Cli, EvalRejectsMalformedTrajectories) {
