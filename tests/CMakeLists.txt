@@ -21,7 +21,7 @@ function(hf_add_test_folder folder label)
 endfunction()
 
 hf_add_test_folder(core unit hf_core)
-hf_add_test_folder(kernels unit hf_kernels)
+hf_add_test_folder(kernels unit hf_kernels hf_io)
 hf_add_test_folder(io unit hf_io hf_eval)
 hf_add_test_folder(eval unit hf_eval hf_io)
 hf_add_test_folder(pipeline e2e hf_pipeline hf_io hf_eval)

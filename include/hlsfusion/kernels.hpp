@@ -1,7 +1,8 @@
 #pragma once
 // Kernel dispatch: one free function per kernel, output first, one Params struct per kernel,
-// and the schedule that runs it. Only `Schedule::ref` exists so far; asking for another
-// schedule throws std::invalid_argument naming the kernel and the schedule.
+// and the schedule that runs it (ref: the oracle; fast: multi-threaded CPU; hw: HLS C-simulation,
+// not built yet). Asking for a schedule a kernel lacks throws std::invalid_argument naming the
+// kernel and the schedule.
 #include <array>
 #include <string>
 
@@ -98,6 +99,14 @@ struct ReduceSums {
   double inliers() const { return v[28]; }
 };
 void reduce(ReduceSums& out, const Image<TrackData>& track, Schedule s = Schedule::ref);
+
+/// track then reduce in one call. ref writes the per-pixel results into `scratch` and reduces
+/// them; fast fuses the two (no per-pixel image, per-thread partial sums) and leaves `scratch`
+/// untouched.
+void track_reduce(ReduceSums& out, Image<TrackData>& scratch, const Image<Vec3f>& vertex,
+                  const Image<Vec3f>& normal, const Image<Vec3f>& ref_vertex, const Image<Vec3f>& ref_normal,
+                  const Pose& pose, const Pose& ref_pose, const Intrinsics& ref_K, const TrackParams& p,
+                  Schedule s = Schedule::ref);
 
 struct UpdatePoseParams {
   float icp_threshold = 1e-5f;

@@ -3,8 +3,29 @@
 #include <cmath>
 
 #include "io/dataset_readers.hpp"
+#include "io/png.hpp"
 
 namespace hf::io {
+
+void PngSequenceDataset::finish_open(const DatasetOverrides& overrides) {
+  const Image<uint16_t> first = read_png_u16(files_.at(0));
+  info_.width = first.width;
+  info_.height = first.height;
+  apply_overrides(info_, overrides);
+}
+
+DepthFrame PngSequenceDataset::frame(size_t i) {
+  check_frame_index(i, size(), info_);
+  DepthFrame f;
+  f.timestamp_s = timestamps_[i];
+  f.depth = read_png_u16(files_[i]);
+  check_frame_size(f.depth, files_[i], info_, files_[0]);
+  if (no_data_value_)
+    for (uint16_t& d : f.depth.data)
+      if (d == *no_data_value_) d = 0;
+  f.units_per_metre = info_.units_per_metre;
+  return f;
+}
 
 void apply_overrides(DatasetInfo& info, const DatasetOverrides& overrides) {
   if (overrides.camera) {

@@ -1,7 +1,9 @@
 #pragma once
 // Private to src/io: one reader per on-disk layout, and what they share. open_dataset() picks one.
 #include <memory>
+#include <optional>
 #include <string>
+#include <vector>
 
 #include "io/dataset.hpp"
 
@@ -15,6 +17,25 @@ std::unique_ptr<Dataset> open_tum_folder(const std::string& path, const DatasetO
 std::unique_ptr<Dataset> open_seven_scenes_folder(const std::string& path, const DatasetOverrides& overrides);
 /// SLAMBench1 .raw file.
 std::unique_ptr<Dataset> open_slambench_raw(const std::string& path, const DatasetOverrides& overrides);
+
+/// A dataset of one 16-bit depth PNG per frame: what the TUM and 7-Scenes readers share. A
+/// reader fills info_, files_ and timestamps_, then calls finish_open().
+class PngSequenceDataset : public Dataset {
+ public:
+  const DatasetInfo& info() const override { return info_; }
+  size_t size() const override { return files_.size(); }
+  DepthFrame frame(size_t i) override;
+
+ protected:
+  /// Takes the image size from the first frame and applies the user's overrides.
+  void finish_open(const DatasetOverrides& overrides);
+
+  DatasetInfo info_;
+  std::vector<std::string> files_;
+  std::vector<double> timestamps_;
+  /// A raw value besides 0 that means "no depth" (7-Scenes: 65535); frame() maps it to 0.
+  std::optional<uint16_t> no_data_value_;
+};
 
 /// Validates the overrides and writes them over the dataset's own camera and units.
 void apply_overrides(DatasetInfo& info, const DatasetOverrides& overrides);

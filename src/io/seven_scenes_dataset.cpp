@@ -83,7 +83,7 @@ Intrinsics read_k_matrix(const std::string& file) {
   return {static_cast<float>(k[0]), static_cast<float>(k[4]), static_cast<float>(k[2]), static_cast<float>(k[5])};
 }
 
-class SevenScenesDataset : public Dataset {
+class SevenScenesDataset : public PngSequenceDataset {
  public:
   SevenScenesDataset(const std::string& path, const DatasetOverrides& overrides) {
     const fs::path dir(path);
@@ -104,6 +104,7 @@ class SevenScenesDataset : public Dataset {
     info_.kind = "7scenes";
     info_.path = path;
     info_.units_per_metre = 1000.0f;
+    no_data_value_ = kNoData;
     info_.camera = {585.0f, 585.0f, 320.0f, 240.0f};
     for (const fs::path& k : {dir / "camera-intrinsics.txt",
                               fs::absolute(dir).lexically_normal().parent_path() / "camera-intrinsics.txt"}) {
@@ -141,32 +142,8 @@ class SevenScenesDataset : public Dataset {
       throw InputError(missing_pose + ": no such file (other frames have pose files, e.g. " + some_pose + ")");
     }
 
-    const Image<uint16_t> first = read_png_u16(files_[0]);
-    info_.width = first.width;
-    info_.height = first.height;
-    apply_overrides(info_, overrides);
+    finish_open(overrides);
   }
-
-  const DatasetInfo& info() const override { return info_; }
-  size_t size() const override { return files_.size(); }
-
-  DepthFrame frame(size_t i) override {
-    check_frame_index(i, size(), info_);
-    DepthFrame f;
-    f.timestamp_s = timestamps_[i];
-    f.depth = read_png_u16(files_[i]);
-    check_frame_size(f.depth, files_[i], info_, files_[0]);
-    for (uint16_t& d : f.depth.data) {
-      if (d == kNoData) d = 0;
-    }
-    f.units_per_metre = info_.units_per_metre;
-    return f;
-  }
-
- private:
-  DatasetInfo info_;
-  std::vector<std::string> files_;
-  std::vector<double> timestamps_;
 };
 
 }  // namespace

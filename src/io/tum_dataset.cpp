@@ -107,7 +107,7 @@ bool looks_like_icl_nuim(const fs::path& dir) {
   return false;
 }
 
-class TumDataset : public Dataset {
+class TumDataset : public PngSequenceDataset {
  public:
   TumDataset(const std::string& path, const DatasetOverrides& overrides, std::string list_name) {
     const fs::path dir(path);
@@ -135,29 +135,8 @@ class TumDataset : public Dataset {
     const fs::path gt = dir / "groundtruth.txt";
     if (fs::is_regular_file(gt)) info_.ground_truth = read_tum_trajectory(gt.string());
 
-    const Image<uint16_t> first = read_png_u16(files_[0]);
-    info_.width = first.width;
-    info_.height = first.height;
-    apply_overrides(info_, overrides);
+    finish_open(overrides);
   }
-
-  const DatasetInfo& info() const override { return info_; }
-  size_t size() const override { return files_.size(); }
-
-  DepthFrame frame(size_t i) override {
-    check_frame_index(i, size(), info_);
-    DepthFrame f;
-    f.timestamp_s = timestamps_[i];
-    f.depth = read_png_u16(files_[i]);
-    check_frame_size(f.depth, files_[i], info_, files_[0]);
-    f.units_per_metre = info_.units_per_metre;
-    return f;
-  }
-
- private:
-  DatasetInfo info_;
-  std::vector<std::string> files_;
-  std::vector<double> timestamps_;
 };
 
 }  // namespace

@@ -2,6 +2,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "kernels/fast.hpp"
 #include "kernels/ref.hpp"
 
 namespace hf {
@@ -46,63 +47,109 @@ Kernel parse_kernel(const std::string& s) {
 }
 
 void mm2m_sample(Image<float>& out, const Image<uint16_t>& in, const Mm2mParams& p, Schedule s) {
-  if (s != Schedule::ref) unavailable(Kernel::mm2m_sample, s);
-  ref::mm2m_sample(out, in, p);
+  switch (s) {
+    case Schedule::ref: ref::mm2m_sample(out, in, p); return;
+    case Schedule::fast: fast::mm2m_sample(out, in, p); return;
+    default: unavailable(Kernel::mm2m_sample, s);
+  }
 }
 
 void bilateral_filter(Image<float>& out, const Image<float>& in, const BilateralParams& p, Schedule s) {
-  if (s != Schedule::ref) unavailable(Kernel::bilateral_filter, s);
-  ref::bilateral_filter(out, in, p);
+  switch (s) {
+    case Schedule::ref: ref::bilateral_filter(out, in, p); return;
+    case Schedule::fast: fast::bilateral_filter(out, in, p); return;
+    default: unavailable(Kernel::bilateral_filter, s);
+  }
 }
 
 void half_sample(Image<float>& out, const Image<float>& in, const HalfSampleParams& p, Schedule s) {
-  if (s != Schedule::ref) unavailable(Kernel::half_sample, s);
-  ref::half_sample(out, in, p);
+  switch (s) {
+    case Schedule::ref: ref::half_sample(out, in, p); return;
+    case Schedule::fast: fast::half_sample(out, in, p); return;
+    default: unavailable(Kernel::half_sample, s);
+  }
 }
 
 void depth2vertex(Image<Vec3f>& out, const Image<float>& depth, const Intrinsics& K, Schedule s) {
-  if (s != Schedule::ref) unavailable(Kernel::depth2vertex, s);
-  ref::depth2vertex(out, depth, K);
+  switch (s) {
+    case Schedule::ref: ref::depth2vertex(out, depth, K); return;
+    case Schedule::fast: fast::depth2vertex(out, depth, K); return;
+    default: unavailable(Kernel::depth2vertex, s);
+  }
 }
 
 void vertex2normal(Image<Vec3f>& out, const Image<Vec3f>& vertex, Schedule s) {
-  if (s != Schedule::ref) unavailable(Kernel::vertex2normal, s);
-  ref::vertex2normal(out, vertex);
+  switch (s) {
+    case Schedule::ref: ref::vertex2normal(out, vertex); return;
+    case Schedule::fast: fast::vertex2normal(out, vertex); return;
+    default: unavailable(Kernel::vertex2normal, s);
+  }
 }
 
 void track(Image<TrackData>& out, const Image<Vec3f>& vertex, const Image<Vec3f>& normal,
            const Image<Vec3f>& ref_vertex, const Image<Vec3f>& ref_normal, const Pose& pose, const Pose& ref_pose,
            const Intrinsics& ref_K, const TrackParams& p, Schedule s) {
-  if (s != Schedule::ref) unavailable(Kernel::track, s);
-  ref::track(out, vertex, normal, ref_vertex, ref_normal, pose, ref_pose, ref_K, p);
+  switch (s) {
+    case Schedule::ref: ref::track(out, vertex, normal, ref_vertex, ref_normal, pose, ref_pose, ref_K, p); return;
+    case Schedule::fast: fast::track(out, vertex, normal, ref_vertex, ref_normal, pose, ref_pose, ref_K, p); return;
+    default: unavailable(Kernel::track, s);
+  }
 }
 
 void reduce(ReduceSums& out, const Image<TrackData>& track, Schedule s) {
-  if (s != Schedule::ref) unavailable(Kernel::reduce, s);
-  ref::reduce(out, track);
+  switch (s) {
+    case Schedule::ref: ref::reduce(out, track); return;
+    case Schedule::fast: fast::reduce(out, track); return;
+    default: unavailable(Kernel::reduce, s);
+  }
 }
 
 bool update_pose(Pose& pose, const ReduceSums& sums, const UpdatePoseParams& p, Schedule s) {
-  if (s != Schedule::ref) unavailable(Kernel::update_pose, s);
-  return ref::update_pose(pose, sums, p);
+  switch (s) {
+    case Schedule::ref: return ref::update_pose(pose, sums, p);
+    case Schedule::fast: return fast::update_pose(pose, sums, p);
+    default: unavailable(Kernel::update_pose, s);
+  }
 }
 
 bool check_pose(Pose& pose, const Pose& old_pose, const ReduceSums& sums, int width, int height,
                 const CheckPoseParams& p, Schedule s) {
-  if (s != Schedule::ref) unavailable(Kernel::check_pose, s);
-  return ref::check_pose(pose, old_pose, sums, width, height, p);
+  switch (s) {
+    case Schedule::ref: return ref::check_pose(pose, old_pose, sums, width, height, p);
+    case Schedule::fast: return fast::check_pose(pose, old_pose, sums, width, height, p);
+    default: unavailable(Kernel::check_pose, s);
+  }
 }
 
 void integrate(Volume& vol, const Image<float>& depth, const Intrinsics& K, const Pose& pose,
                const IntegrateParams& p, Schedule s) {
-  if (s != Schedule::ref) unavailable(Kernel::integrate, s);
-  ref::integrate(vol, depth, K, pose, p);
+  switch (s) {
+    case Schedule::ref: ref::integrate(vol, depth, K, pose, p); return;
+    case Schedule::fast: fast::integrate(vol, depth, K, pose, p); return;
+    default: unavailable(Kernel::integrate, s);
+  }
 }
 
 void raycast(Image<Vec3f>& vertex, Image<Vec3f>& normal, int width, int height, const Volume& vol,
              const Intrinsics& K, const Pose& pose, const RaycastParams& p, Schedule s) {
-  if (s != Schedule::ref) unavailable(Kernel::raycast, s);
-  ref::raycast(vertex, normal, width, height, vol, K, pose, p);
+  switch (s) {
+    case Schedule::ref: ref::raycast(vertex, normal, width, height, vol, K, pose, p); return;
+    case Schedule::fast: fast::raycast(vertex, normal, width, height, vol, K, pose, p); return;
+    default: unavailable(Kernel::raycast, s);
+  }
+}
+
+void track_reduce(ReduceSums& out, Image<TrackData>& scratch, const Image<Vec3f>& vertex,
+                  const Image<Vec3f>& normal, const Image<Vec3f>& ref_vertex, const Image<Vec3f>& ref_normal,
+                  const Pose& pose, const Pose& ref_pose, const Intrinsics& ref_K, const TrackParams& p, Schedule s) {
+  switch (s) {
+    case Schedule::ref:
+      ref::track(scratch, vertex, normal, ref_vertex, ref_normal, pose, ref_pose, ref_K, p);
+      ref::reduce(out, scratch);
+      return;
+    case Schedule::fast: return fast::track_reduce(out, vertex, normal, ref_vertex, ref_normal, pose, ref_pose, ref_K, p);
+    default: unavailable(Kernel::track, s);
+  }
 }
 
 }  // namespace hf

@@ -120,12 +120,18 @@ bool Pipeline::track(FrameResult& r) {
   // Coarse to fine; every level associates against the full-size model maps.
   for (int l = 2; l >= 0; --l) {
     for (int it = 0; it < config_.pyramid_iterations[l]; ++it) {
-      {
+      if (schedules_[Kernel::track] == schedules_[Kernel::reduce] && schedules_[Kernel::track] != Schedule::ref) {
+        // One optimised schedule for both: let it fuse them (fast writes no per-pixel image); the
+        // pair's time is booked under track. ref keeps them apart so each is timed.
         KernelTimer t(r, Kernel::track);
-        hf::track(track_data_, vertex_[l], normal_[l], ref_vertex_, ref_normal_, pose_, raycast_pose_, K_, tp,
-                  schedules_[Kernel::track]);
-      }
-      {
+        track_reduce(sums, track_data_, vertex_[l], normal_[l], ref_vertex_, ref_normal_, pose_, raycast_pose_, K_,
+                     tp, schedules_[Kernel::track]);
+      } else {
+        {
+          KernelTimer t(r, Kernel::track);
+          hf::track(track_data_, vertex_[l], normal_[l], ref_vertex_, ref_normal_, pose_, raycast_pose_, K_, tp,
+                    schedules_[Kernel::track]);
+        }
         KernelTimer t(r, Kernel::reduce);
         reduce(sums, track_data_, schedules_[Kernel::reduce]);
       }

@@ -9,9 +9,12 @@
 #include "io/synthetic/renderer.hpp"
 #include "io/synthetic/sensor_noise.hpp"
 #include "io/synthetic/synthetic.hpp"
+#include "synthetic_test_util.hpp"
 
 namespace hf::io {
 namespace {
+
+using test::look_pose;
 
 SyntheticOptions options(bool noise) {
   SyntheticOptions o;
@@ -20,15 +23,6 @@ SyntheticOptions options(bool noise) {
   return o;
 }
 
-Pose look_pose(const Eigen::Vector3f& pos, float yaw_deg, float pitch_up_deg) {
-  const float k = static_cast<float>(M_PI) / 180.0f;
-  Pose p = Pose::Identity();
-  p.topLeftCorner<3, 3>() = (Eigen::AngleAxisf(yaw_deg * k, Eigen::Vector3f::UnitY()) *
-                             Eigen::AngleAxisf(pitch_up_deg * k, Eigen::Vector3f::UnitX()))
-                                .toRotationMatrix();
-  p.topRightCorner<3, 1>() = pos;
-  return p;
-}
 
 /// Only the mechanism under test: every other noise source off.
 NoiseModel only(bool disparity, float dropout, bool grazing, bool shadows) {

@@ -10,9 +10,12 @@
 
 #include "io/synthetic/renderer.hpp"
 #include "io/synthetic/synthetic.hpp"
+#include "synthetic_test_util.hpp"
 
 namespace hf::io {
 namespace {
+
+using test::look_pose;
 
 const char* const kTrajectory = HF_SHARED_DIR "/data/icl_nuim_lr2.gt.freiburg";
 
@@ -26,16 +29,6 @@ SyntheticOptions options(bool noise, int width = 640, int height = 480) {
   return o;
 }
 
-/// Camera at `pos` turned by yaw (about world y, 0 = looking along +z) then pitched up.
-Pose look_pose(const Eigen::Vector3f& pos, float yaw_deg, float pitch_up_deg) {
-  const float k = static_cast<float>(M_PI) / 180.0f;
-  Pose p = Pose::Identity();
-  p.topLeftCorner<3, 3>() = (Eigen::AngleAxisf(yaw_deg * k, Eigen::Vector3f::UnitY()) *
-                             Eigen::AngleAxisf(pitch_up_deg * k, Eigen::Vector3f::UnitX()))
-                                .toRotationMatrix();
-  p.topRightCorner<3, 1>() = pos;
-  return p;
-}
 
 /// Where pixel (u, v)'s ray K^-1 (u, v, 1) meets the plane n . x = c: the ray parameter, which is
 /// the depth along the optical axis because the direction's camera z is 1.

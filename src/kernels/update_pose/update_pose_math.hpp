@@ -57,4 +57,19 @@ inline Eigen::Matrix4d se3_exp(const Vector6d& xi) {
   return T;
 }
 
+/// One ICP step (SLAMBench updatePoseKernel): xi = solve_normal_equations(J^T J, J^T e),
+/// pose <- exp(xi) pose in double, stored back in float. Returns |xi| < icp_threshold (the level
+/// has converged). A non-finite system or step leaves the pose unchanged and returns true: there is
+/// nothing trustworthy to apply, so the level stops. Shared by every CPU schedule.
+inline bool update_pose_step(Eigen::Matrix4f& pose, const std::array<double, 32>& sums, double icp_threshold) {
+  Matrix6d JtJ;
+  Vector6d Jte;
+  normal_equations(sums, JtJ, Jte);
+  if (!JtJ.allFinite() || !Jte.allFinite()) return true;
+  const Vector6d xi = solve_normal_equations(JtJ, Jte);
+  if (!xi.allFinite()) return true;
+  pose = (se3_exp(xi) * pose.cast<double>()).cast<float>();
+  return xi.norm() < icp_threshold;
+}
+
 }  // namespace hf
