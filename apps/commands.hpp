@@ -47,6 +47,16 @@ struct SynthOptions {
 void add_synth_command(CLI::App& app, SynthOptions& o);
 int synth_command(const SynthOptions& o);
 
+struct BenchOptions {
+  SourceOptions source;
+  long long frames = 60;
+  int ratio = 2, volume_resolution = 256, tracking_rate = 1, integration_rate = 1;
+  std::string schedules = "ref,fast";
+  std::string json;
+};
+void add_bench_command(CLI::App& app, BenchOptions& o);
+int bench_command(const BenchOptions& o);
+
 struct TableOptions {
   std::vector<std::string> runs;
   bool kernels = false;

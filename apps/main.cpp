@@ -23,6 +23,9 @@ int main(int argc, char** argv) {
   CLI::App* synth_cmd = app.add_subcommand("synth", "Write the synthetic sequence as a TUM RGB-D folder");
   add_synth_command(*synth_cmd, syn);
 
+  BenchOptions bench;
+  CLI::App* bench_cmd = app.add_subcommand("bench", "Time schedules (default ref vs fast) on the same frames in one process");
+  add_bench_command(*bench_cmd, bench);
   TableOptions tab;
   CLI::App* table_cmd = app.add_subcommand("table", "Markdown table of several runs' summary.json (for README / docs)");
   add_table_command(*table_cmd, tab);
@@ -42,6 +45,7 @@ int main(int argc, char** argv) {
     if (*eval_cmd) return eval_command(ev);
     if (*synth_cmd) return synth_command(syn);
     if (*table_cmd) return table_command(tab);
+    if (*bench_cmd) return bench_command(bench);
   } catch (const UsageError& e) {
     std::fprintf(stderr, "hlsfusion: %s\n", e.what());
     return 2;

@@ -65,23 +65,66 @@ struct Voxel {
   static int16_t pack(float f) { return static_cast<int16_t>(f * kScale); }
 };
 
+/// Which 8^3-voxel bricks of a Volume may hold a surface: the fast raycast skips the others
+/// (empty-space skipping; src/kernels/raycast/raycast_fast.cpp, rules in raycast_math.hpp).
+/// Brick (i, j, k) holds voxels [8i, 8i + 8) x [8j, 8j + 8) x [8k, 8k + 8). About 2 bytes per
+/// 512 voxels (64 KiB for 256^3).
+struct BrickOccupancy {
+  static constexpr int kShift = 3;  ///< log2 of the brick side in voxels
+  int bricks = 0;                   ///< bricks per side: ceil(resolution / 8)
+  /// Per brick: bit m set when a voxel with tsdf below the skip threshold lies in the brick's
+  /// subset m (brick_subset_bits in raycast_math.hpp); bit 0 is the whole brick.
+  std::vector<uint8_t> voxel_masks;
+  /// Per brick of trilinear cells (cells whose lower corner is a voxel of the brick): 1 when a
+  /// sample there may read such a voxel. Derived from voxel_masks by the fast raycast.
+  std::vector<uint8_t> cells;
+  bool masks_valid = false;  ///< voxel_masks describe the voxels (false: the fast raycast rescans them)
+  bool cells_valid = false;  ///< cells derived from the current voxel_masks
+
+  /// The state of a volume whose voxels are all Voxel{} (tsdf +1): nothing to cross anywhere.
+  void reset(int resolution) {
+    bricks = resolution > 0 ? (resolution + (1 << kShift) - 1) >> kShift : 0;
+    const size_t n = static_cast<size_t>(bricks) * bricks * bricks;
+    voxel_masks.assign(n, 0);
+    cells.assign(n, 0);
+    masks_valid = cells_valid = true;
+  }
+};
+
 /// Cube of resolution^3 voxels covering [0, size_m]^3 in volume (world) coordinates.
 /// Voxel (x, y, z) has its centre at ((x, y, z) + 0.5) * voxel_size_m() and index x + y*N + z*N*N.
 struct Volume {
   int resolution = 0;
   float size_m = 0;
   std::vector<Voxel> voxels;
+  /// Empty-space skipping cache of the fast schedule. fast::integrate keeps it up to date; any
+  /// other writer leaves it stale and the next fast::raycast rescans the voxels (mutable: that
+  /// raycast takes a const Volume; so two threads must not fast-raycast one stale volume at once).
+  /// Writing voxels through the non-const at() marks it stale; code that writes `voxels` directly
+  /// (or keeps a Voxel& across a fast raycast) must call invalidate_occupancy() afterwards.
+  mutable BrickOccupancy occupancy;
 
   Volume() = default;
-  Volume(int res, float size) : resolution(res), size_m(size), voxels(static_cast<size_t>(res) * res * res) {}
+  Volume(int res, float size) : resolution(res), size_m(size), voxels(static_cast<size_t>(res) * res * res) {
+    occupancy.reset(res);
+  }
   float voxel_size_m() const { return size_m / resolution; }
   size_t index(int x, int y, int z) const {
     return static_cast<size_t>(x) + static_cast<size_t>(y) * resolution +
            static_cast<size_t>(z) * resolution * resolution;
   }
-  Voxel& at(int x, int y, int z) { return voxels[index(x, y, z)]; }
+  /// Mutable access may change the voxel, so it marks the occupancy cache stale.
+  Voxel& at(int x, int y, int z) {
+    occupancy.masks_valid = false;
+    return voxels[index(x, y, z)];
+  }
   const Voxel& at(int x, int y, int z) const { return voxels[index(x, y, z)]; }
-  void reset() { std::fill(voxels.begin(), voxels.end(), Voxel{}); }
+  void reset() {
+    std::fill(voxels.begin(), voxels.end(), Voxel{});
+    occupancy.reset(resolution);
+  }
+  /// Tells the fast raycast that voxels changed behind its back (see `occupancy`).
+  void invalidate_occupancy() const { occupancy.masks_valid = false; }
 };
 
 /// One depth frame as a sensor delivers it: raw uint16 units, `units_per_metre` of them per metre

@@ -17,6 +17,15 @@ inline T integrate_sdf(T depth, const Vec3<T>& p_cam) {
   return (depth - p_cam.z) * sqrt(T(1) + a * a + b * b);
 }
 
+/// Nearest-pixel coordinates of camera-frame point p, offset by half a pixel so that truncation
+/// rounds: u = fx x/z + cx + 1/2, v = fy y/z + cy + 1/2 (SLAMBench integrateKernel). The float
+/// operations are integrate_ref's, in its order, so every schedule picks the same pixel.
+template <class T>
+inline void integrate_pixel(T fx, T fy, T cx, T cy, const Vec3<T>& p_cam, T& u, T& v) {
+  u = fx * p_cam.x / p_cam.z + cx + T(0.5);
+  v = fy * p_cam.y / p_cam.z + cy + T(0.5);
+}
+
 /// Running weighted average of the truncated sdf: only where sdf > -mu (not far behind the
 /// surface); tsdf = clamp((w tsdf + min(1, sdf/mu)) / (w + 1), -1, 1), w = min(w + 1, max_w).
 /// Returns false (voxel untouched) when sdf <= -mu.

@@ -24,13 +24,13 @@ inline void reduce_accumulate(Acc (&s)[32], int result, T error, const T (&J)[6]
   s[28] += Acc(1);
 }
 
-/// s = sum over i of parts[i], taken in index order, so that a parallel reduction over fixed parts
-/// (rows) gives the same sums whatever the thread count.
+/// s = sum over i of parts[32 i + k], taken in index order: a parallel reduction over fixed parts
+/// (rows) then gives the same sums whatever the thread count.
 template <class Acc>
-inline void reduce_combine(Acc (&s)[32], const Acc (*parts)[32], int n) {
+inline void reduce_combine(Acc (&s)[32], const Acc* parts, int n) {
   for (int k = 0; k < 32; ++k) s[k] = Acc(0);
   for (int i = 0; i < n; ++i)
-    for (int k = 0; k < 32; ++k) s[k] += parts[i][k];
+    for (int k = 0; k < 32; ++k) s[k] += parts[32 * i + k];
 }
 
 }  // namespace hf

@@ -30,7 +30,8 @@ TrackFrame make_frame(const Image<Vec3f>& vertex, const Image<Vec3f>& normal, co
                       const Image<Vec3f>& ref_normal, const Pose& pose, const Pose& ref_pose,
                       const Intrinsics& ref_K, const TrackParams& p, const char* kernel) {
   auto size = [](const Image<Vec3f>& i) { return std::to_string(i.width) + "x" + std::to_string(i.height); };
-  if (normal.width != vertex.width || normal.height != vertex.height || normal.size() != vertex.size())
+  if (normal.width != vertex.width || normal.height != vertex.height || normal.size() != vertex.size() ||
+      vertex.size() != static_cast<size_t>(vertex.width) * static_cast<size_t>(vertex.height))
     throw InputError(std::string(kernel) + ": normal map is " + size(normal) + ", vertex map " + size(vertex));
   if (ref_normal.width != ref_vertex.width || ref_normal.height != ref_vertex.height ||
       ref_normal.size() != ref_vertex.size() ||
@@ -54,12 +55,11 @@ inline int track_pixel(const TrackFrame& f, const Vec3f& v, const Vec3f& n, floa
   return track_residual(p_world, rotate(f.T, n), f.ref_vertex[i], ref_n, f.dist, f.normal_thr, error, J);
 }
 
-/// Per-row partial sums, owned by the calling thread and grown only when a taller image comes.
-using RowSums = double[32];
-RowSums* row_sums(int rows) {
-  static thread_local std::vector<std::array<double, 32>> buf;
-  if (buf.size() < static_cast<size_t>(rows)) buf.resize(rows);
-  return reinterpret_cast<RowSums*>(buf.data());
+/// 32 partial sums per row, owned by the calling thread and grown only when a taller image comes.
+double* row_sums(int rows) {
+  static thread_local std::vector<double> buf;
+  if (buf.size() < 32 * static_cast<size_t>(rows)) buf.resize(32 * static_cast<size_t>(rows));
+  return buf.data();
 }
 
 }  // namespace
@@ -88,7 +88,7 @@ void track_reduce(ReduceSums& out, const Image<Vec3f>& vertex, const Image<Vec3f
                   const Pose& ref_pose, const Intrinsics& ref_K, const TrackParams& p) {
   const TrackFrame f = make_frame(vertex, normal, ref_vertex, ref_normal, pose, ref_pose, ref_K, p, "track_reduce");
   const int w = vertex.width, h = vertex.height;
-  RowSums* rows = row_sums(h);
+  double* rows = row_sums(h);
 #pragma omp parallel for schedule(static)
   for (int y = 0; y < h; ++y) {
     const Vec3f* v = &vertex.data[static_cast<size_t>(y) * w];
@@ -99,7 +99,7 @@ void track_reduce(ReduceSums& out, const Image<Vec3f>& vertex, const Image<Vec3f
       const int code = track_pixel(f, v[x], n[x], e, J);
       reduce_accumulate(s, code, e, J);
     }
-    for (int k = 0; k < 32; ++k) rows[y][k] = s[k];
+    for (int k = 0; k < 32; ++k) rows[32 * static_cast<size_t>(y) + k] = s[k];
   }
   double s[32];
   reduce_combine(s, rows, h);

@@ -1,0 +1,116 @@
+// Google Benchmark microbenchmarks: every kernel under every schedule on real synthetic frames
+// (320x240 compute size, 256^3 volume after 8 integrated frames). ctest label `bench`; not part
+// of the default test command. Run: build/bin/bench_kernels [--benchmark_filter=raycast]
+#include <benchmark/benchmark.h>
+
+#include <memory>
+
+#include "hlsfusion/kernels.hpp"
+#include "io/synthetic/synthetic.hpp"
+
+namespace hf {
+namespace {
+
+/// One realistic set of inputs for every kernel, built once with the ref schedule.
+struct Inputs {
+  Intrinsics K;
+  DepthFrame frame;
+  Image<float> depth, filtered, half;
+  Image<Vec3f> vertex, normal, model_vertex, model_normal;
+  Volume volume{256, 8.0f};
+  Pose pose;
+
+  Inputs() {
+    io::SyntheticOptions o;
+    o.trajectory_path = io::default_trajectory_path();
+    io::SyntheticDataset data(o);
+    K = data.info().camera.scaled(2);
+    Pose p0 = Pose::Identity();
+    p0.topRightCorner<3, 1>() = Eigen::Vector3f(4.0f, 4.0f, 1.2f);  // the synthetic suggested start
+    const Eigen::Matrix4d gt0_inv = data.info().ground_truth[0].pose.inverse();
+    for (int i = 0; i < 8; ++i) {
+      frame = data.frame(i);
+      pose = (p0.cast<double>() * gt0_inv * data.info().ground_truth[i].pose).cast<float>();
+      mm2m_sample(depth, frame.depth, {2, frame.units_per_metre});
+      integrate(volume, depth, K, pose, {});
+    }
+    bilateral_filter(filtered, depth, {});
+    half_sample(half, filtered, {});
+    depth2vertex(vertex, filtered, K);
+    vertex2normal(normal, vertex);
+    raycast(model_vertex, model_normal, depth.width, depth.height, volume, K, pose, {});
+  }
+};
+
+}  // namespace
+
+Inputs& inputs() {
+  static Inputs in;
+  return in;
+}
+
+namespace {
+
+Schedule schedule_of(const benchmark::State& st) { return static_cast<Schedule>(st.range(0)); }
+
+void BM_mm2m_sample(benchmark::State& st) {
+  Image<float> out;
+  for (auto _ : st) mm2m_sample(out, inputs().frame.depth, {2, inputs().frame.units_per_metre}, schedule_of(st));
+}
+void BM_bilateral_filter(benchmark::State& st) {
+  Image<float> out;
+  for (auto _ : st) bilateral_filter(out, inputs().depth, {}, schedule_of(st));
+}
+void BM_half_sample(benchmark::State& st) {
+  Image<float> out;
+  for (auto _ : st) half_sample(out, inputs().filtered, {}, schedule_of(st));
+}
+void BM_depth2vertex(benchmark::State& st) {
+  Image<Vec3f> out;
+  for (auto _ : st) depth2vertex(out, inputs().filtered, inputs().K, schedule_of(st));
+}
+void BM_vertex2normal(benchmark::State& st) {
+  Image<Vec3f> out;
+  for (auto _ : st) vertex2normal(out, inputs().vertex, schedule_of(st));
+}
+void BM_track_reduce(benchmark::State& st) {
+  Inputs& in = inputs();
+  Image<TrackData> scratch;
+  ReduceSums sums;
+  for (auto _ : st)
+    track_reduce(sums, scratch, in.vertex, in.normal, in.model_vertex, in.model_normal, in.pose, in.pose, in.K, {},
+                 schedule_of(st));
+}
+void BM_integrate(benchmark::State& st) {
+  Inputs& in = inputs();
+  Volume vol = in.volume;
+  for (auto _ : st) integrate(vol, in.depth, in.K, in.pose, {}, schedule_of(st));
+}
+void BM_raycast(benchmark::State& st) {
+  Inputs& in = inputs();
+  Image<Vec3f> v, n;
+  for (auto _ : st) raycast(v, n, in.depth.width, in.depth.height, in.volume, in.K, in.pose, {}, schedule_of(st));
+}
+
+#define HF_BENCH(fn) \
+  BENCHMARK(fn)->Arg(static_cast<int>(Schedule::ref))->Arg(static_cast<int>(Schedule::fast))->Unit(benchmark::kMillisecond)
+HF_BENCH(BM_mm2m_sample);
+HF_BENCH(BM_bilateral_filter);
+HF_BENCH(BM_half_sample);
+HF_BENCH(BM_depth2vertex);
+HF_BENCH(BM_vertex2normal);
+HF_BENCH(BM_track_reduce);
+HF_BENCH(BM_integrate);
+HF_BENCH(BM_raycast);
+
+}  // namespace
+}  // namespace hf
+
+int main(int argc, char** argv) {
+  hf::inputs();  // build the inputs (renders and integrates 8 frames) before anything is timed
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}
