@@ -1,13 +1,32 @@
 // hlsfusion: the command-line entry point. Exit status 0 success, 2 usage error, 1 bad input or
 // runtime failure.
+#include <unistd.h>
+
 #include <CLI/CLI.hpp>
 #include <cstdio>
+#include <cstdlib>
 
 #include "cli_common.hpp"
 #include "commands.hpp"
 #include "hlsfusion/types.hpp"
 
+namespace {
+
+/// With libgomp's defaults the idle OpenMP thread can end up sharing the main thread's CPU after a
+/// stretch of serial work, and every parallel region then waits a scheduler slice (~8 ms measured
+/// on the 2-core machines here, for kernels of 1 ms). Binding threads to cores avoids it, but
+/// libgomp reads OMP_PROC_BIND when it loads, before main: so set it and re-execute once. A user's
+/// own OMP_PROC_BIND is respected.
+void bind_openmp_threads(char** argv) {
+  if (std::getenv("OMP_PROC_BIND") != nullptr) return;
+  setenv("OMP_PROC_BIND", "true", 1);
+  execv("/proc/self/exe", argv);  // returns only on failure: then run unbound
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
+  bind_openmp_threads(argv);
   using namespace hf::cli;
   CLI::App app{"hlsfusion: KinectFusion dense SLAM with ref / fast / HLS kernel schedules"};
   app.require_subcommand(1);

@@ -16,6 +16,24 @@ for rate in 2 1; do
   "$BIN" run --synthetic --frames "$FRAMES" --tracking-rate "$rate" --integration-rate "$rate" --out "$dir" --quiet > "$dir.log"
   runs+=("$dir")
 done
+# ref vs fast on the same frames, one process per configuration (issue 4's configurations).
+BENCH_FRAMES=${BENCH_FRAMES:-100}
+bench_cfgs=("--ratio 2 --volume-resolution 256 --tracking-rate 1 --integration-rate 1"
+            "--ratio 2 --volume-resolution 256 --tracking-rate 2 --integration-rate 2"
+            "--ratio 1 --volume-resolution 256 --tracking-rate 1 --integration-rate 1"
+            "--ratio 2 --volume-resolution 512 --tracking-rate 1 --integration-rate 1")
+bench_out="$OUT/bench.txt"
+: > "$bench_out"
+i=0
+for cfg in "${bench_cfgs[@]}"; do
+  echo "results: bench $cfg" >&2
+  { echo "\$ build/bin/hlsfusion bench --synthetic --frames $BENCH_FRAMES $cfg"
+    # shellcheck disable=SC2086
+    "$BIN" bench --synthetic --frames "$BENCH_FRAMES" $cfg --json "docs/bench_$i.json" 2>/dev/null
+    echo; } >> "$bench_out"
+  i=$((i + 1))
+done
+
 mkdir -p docs/images
 for f in render_final render_birdseye trajectory_top; do
   cp "$OUT/synthetic_rate1/$f.png" "docs/images/synthetic_rate1_$f.png"
@@ -38,6 +56,15 @@ done
   echo
   "$BIN" table --kernels "${runs[@]}"
   echo
+  echo "## ref vs fast (\`hlsfusion bench\`)"
+  echo
+  echo "Both schedules on the same $BENCH_FRAMES frames in one process (frames preloaded; median and p90 per"
+  echo "frame; speedup = ref median / fast median; with fast, reduce is fused into track). JSON: docs/bench_N.json."
+  echo
+  echo '```'
+  cat "$bench_out"
+  echo '```'
+  echo
   echo "Rate 1 run: the model from the final pose, the floor plan (model seen from above, cut below"
   echo "the highest camera position) and the estimated vs ground-truth path (top view):"
   echo
@@ -45,5 +72,21 @@ done
   echo "![floor plan](images/synthetic_rate1_render_birdseye.png)"
   echo "![trajectory](images/synthetic_rate1_trajectory_top.png)"
 } > docs/RESULTS.md
-echo "results: wrote docs/RESULTS.md" >&2
+# The same table in the README, between its results markers.
+table=$(mktemp)
+{
+  echo "Synthetic default (ICL-NUIM lr2 camera path, Kinect v1 noise model), 880 frames, 320x240 / 256^3,"
+  echo "ref schedule on a 2-core machine; produced by \`scripts/results.sh\` (details and per-kernel times in"
+  echo "[docs/RESULTS.md](docs/RESULTS.md)):"
+  echo
+  "$BIN" table "${runs[@]}"
+  echo
+  echo "![floor plan of the reconstruction](docs/images/synthetic_rate1_render_birdseye.png)"
+} > "$table"
+awk -v tf="$table" '
+  /<!-- results:begin/ { print; while ((getline line < tf) > 0) print line; skip = 1; next }
+  /<!-- results:end -->/ { skip = 0 }
+  !skip { print }' README.md > README.md.new && mv README.md.new README.md
+rm -f "$table"
+echo "results: wrote docs/RESULTS.md and the README table" >&2
 cat docs/RESULTS.md

@@ -65,28 +65,34 @@ struct Voxel {
   static int16_t pack(float f) { return static_cast<int16_t>(f * kScale); }
 };
 
-/// Which 8^3-voxel bricks of a Volume may hold a surface: the fast raycast skips the others
-/// (empty-space skipping; src/kernels/raycast/raycast_fast.cpp, rules in raycast_math.hpp).
-/// Brick (i, j, k) holds voxels [8i, 8i + 8) x [8j, 8j + 8) x [8k, 8k + 8). About 2 bytes per
-/// 512 voxels (64 KiB for 256^3).
+/// Where a Volume may hold a surface, for the fast raycast's empty-space skipping
+/// (src/kernels/raycast/raycast_fast.cpp; the rules are in raycast_math.hpp). Sub-brick (i, j, k)
+/// holds voxels [4i, 4i + 4) x [4j, 4j + 4) x [4k, 4k + 4), brick (i, j, k) the 8^3 voxels
+/// [8i, 8i + 8)^3. 5 bytes per 512 voxels: 320 KiB for 256^3 (0.5 % of the voxels' 64 MiB).
 struct BrickOccupancy {
-  static constexpr int kShift = 3;  ///< log2 of the brick side in voxels
-  int bricks = 0;                   ///< bricks per side: ceil(resolution / 8)
-  /// Per brick: bit m set when a voxel with tsdf below the skip threshold lies in the brick's
-  /// subset m (brick_subset_bits in raycast_math.hpp); bit 0 is the whole brick.
+  static constexpr int kShift = 3;     ///< log2 of the brick side in voxels
+  static constexpr int kSubShift = 2;  ///< log2 of the sub-brick side in voxels
+  int bricks = 0;                      ///< bricks per side: ceil(resolution / 8)
+  int sub_bricks = 0;                  ///< sub-bricks per side: ceil(resolution / 4)
+  /// Per sub-brick: bit m set when a voxel with tsdf below the skip threshold lies in the
+  /// sub-brick's subset m (brick_subset_bits in raycast_math.hpp); bit 0 is the whole sub-brick.
   std::vector<uint8_t> voxel_masks;
-  /// Per brick of trilinear cells (cells whose lower corner is a voxel of the brick): 1 when a
-  /// sample there may read such a voxel. Derived from voxel_masks by the fast raycast.
-  std::vector<uint8_t> cells;
+  /// Per brick of trilinear cells (cells whose lower corner voxel lies in the brick): bit
+  /// i + 2j + 4k set when its sub-brick (i, j, k) of cells may read such a voxel.
+  std::vector<uint8_t> sub_cells;
+  /// Per brick of cells: 0 when sub_cells is not 0, else the Chebyshev distance in bricks to
+  /// the nearest such brick (at most 255).
+  std::vector<uint8_t> distance;
   bool masks_valid = false;  ///< voxel_masks describe the voxels (false: the fast raycast rescans them)
-  bool cells_valid = false;  ///< cells derived from the current voxel_masks
+  bool cells_valid = false;  ///< sub_cells and distance derived from the current voxel_masks
 
   /// The state of a volume whose voxels are all Voxel{} (tsdf +1): nothing to cross anywhere.
   void reset(int resolution) {
     bricks = resolution > 0 ? (resolution + (1 << kShift) - 1) >> kShift : 0;
-    const size_t n = static_cast<size_t>(bricks) * bricks * bricks;
-    voxel_masks.assign(n, 0);
-    cells.assign(n, 0);
+    sub_bricks = resolution > 0 ? (resolution + (1 << kSubShift) - 1) >> kSubShift : 0;
+    voxel_masks.assign(static_cast<size_t>(sub_bricks) * sub_bricks * sub_bricks, 0);
+    sub_cells.assign(static_cast<size_t>(bricks) * bricks * bricks, 0);
+    distance.assign(static_cast<size_t>(bricks) * bricks * bricks, 255);
     masks_valid = cells_valid = true;
   }
 };
@@ -99,7 +105,8 @@ struct Volume {
   std::vector<Voxel> voxels;
   /// Empty-space skipping cache of the fast schedule. fast::integrate keeps it up to date; any
   /// other writer leaves it stale and the next fast::raycast rescans the voxels (mutable: that
-  /// raycast takes a const Volume; so two threads must not fast-raycast one stale volume at once).
+  /// raycast takes a const Volume and refreshes the cache after a change, so two threads must
+  /// not fast-raycast one volume at once right after it changed).
   /// Writing voxels through the non-const at() marks it stale; code that writes `voxels` directly
   /// (or keeps a Voxel& across a fast raycast) must call invalidate_occupancy() afterwards.
   mutable BrickOccupancy occupancy;

@@ -21,8 +21,8 @@ inline void PrintTo(Schedule s, std::ostream* os) { *os << schedule_name(s); }
 
 namespace hf::test {
 
-/// The schedules the analytic tests run on. Add Schedule::fast / Schedule::hw here when they exist.
-inline std::vector<Schedule> tested_schedules() { return {Schedule::ref}; }
+/// The schedules the analytic tests run on. Add Schedule::hw here when it exists.
+inline std::vector<Schedule> tested_schedules() { return {Schedule::ref, Schedule::fast}; }
 
 inline std::string schedule_param_name(const ::testing::TestParamInfo<Schedule>& info) {
   return schedule_name(info.param);

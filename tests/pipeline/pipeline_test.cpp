@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <map>
 #include <random>
 
 #include "eval/trajectory_error.hpp"
@@ -16,8 +17,8 @@ struct RunResult {
   int tracked = 0, track_attempts_after_bootstrap = 0, tracked_after_bootstrap = 0;
 };
 
-RunResult run_frames(io::Dataset& data, Config cfg, size_t n) {
-  Pipeline p(cfg);
+RunResult run_frames(io::Dataset& data, Config cfg, size_t n, Schedule schedule = Schedule::ref) {
+  Pipeline p(cfg, ScheduleTable(schedule));
   RunResult r;
   for (size_t i = 0; i < n; ++i) {
     const DepthFrame f = data.frame(i);
@@ -77,15 +78,40 @@ TEST(Pipeline, NoiseFreeShortRunTracksEveryFrame) {
 // (31 mm voxels): beyond it the model itself would be misregistered, and it leaves room for
 // compiler/platform differences in float rounding without hiding a real regression (a broken
 // kernel gives decimetres, see the garbage-frame test).
-TEST(Pipeline, DefaultNoisyRunStaysUnderTheAteBound) {
+const RunResult& default_noisy_run(Schedule schedule) {
+  static std::map<Schedule, RunResult> cache;
+  auto it = cache.find(schedule);
+  if (it == cache.end()) {
+    io::SyntheticDataset data(test::synthetic_options(true));
+    it = cache.emplace(schedule, run_frames(data, test::config_for(data.info()), 240, schedule)).first;
+  }
+  return it->second;
+}
+
+double ate_rmse(const RunResult& r) {
   io::SyntheticDataset data(test::synthetic_options(true));
-  const RunResult r = run_frames(data, test::config_for(data.info()), 240);
-  EXPECT_EQ(r.track_attempts_after_bootstrap, 118);
-  EXPECT_EQ(r.tracked_after_bootstrap, r.track_attempts_after_bootstrap);
   const eval::AteResult a = eval::ate(r.trajectory, data.info().ground_truth);
   EXPECT_EQ(a.matched, 240u);
+  return a.rmse_m;
+}
+
+TEST(Pipeline, DefaultNoisyRunStaysUnderTheAteBound) {
+  const RunResult& r = default_noisy_run(Schedule::ref);
+  EXPECT_EQ(r.track_attempts_after_bootstrap, 118);
+  EXPECT_EQ(r.tracked_after_bootstrap, r.track_attempts_after_bootstrap);
+  io::SyntheticDataset data(test::synthetic_options(true));
+  const eval::AteResult a = eval::ate(r.trajectory, data.info().ground_truth);
   EXPECT_LT(a.rmse_m, 0.015);
   EXPECT_LT(a.max_m, 0.04);
+}
+
+// Issue 4: the fast schedule tracks the same frames with ATE within 5 % of ref's.
+TEST(Pipeline, FastScheduleTracksLikeRef) {
+  const RunResult& ref = default_noisy_run(Schedule::ref);
+  const RunResult& fast = default_noisy_run(Schedule::fast);
+  EXPECT_EQ(fast.tracked, ref.tracked);
+  const double ref_ate = ate_rmse(ref), fast_ate = ate_rmse(fast);
+  EXPECT_NEAR(fast_ate, ref_ate, 0.05 * ref_ate) << "ref " << ref_ate << " m, fast " << fast_ate << " m";
 }
 
 TEST(Pipeline, GarbageFramesRevertThePoseAndTheRunGoesOn) {

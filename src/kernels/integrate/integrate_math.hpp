@@ -26,6 +26,16 @@ inline void integrate_pixel(T fx, T fy, T cx, T cy, const Vec3<T>& p_cam, T& u, 
   v = fy * p_cam.y / p_cam.z + cy + T(0.5);
 }
 
+/// Whether the voxel at depth z lies so far behind the measured depth D that integrate_voxel
+/// rejects integrate_sdf(D, p) whatever p's ray factor r = sqrt(1 + a^2 + b^2) >= 1: sdf =
+/// fl(D - z) r, so fl(D - z) <= 0 and fl(D - z) < -mu give sdf <= fl(D - z) < -mu (rounding is
+/// monotone). A cheaper test with ref's outcome, for schedules that cull.
+template <class T>
+inline bool integrate_far_behind(T depth, T z, T mu) {
+  const T d = depth - z;
+  return d <= T(0) && d < -mu;
+}
+
 /// Running weighted average of the truncated sdf: only where sdf > -mu (not far behind the
 /// surface); tsdf = clamp((w tsdf + min(1, sdf/mu)) / (w + 1), -1, 1), w = min(w + 1, max_w).
 /// Returns false (voxel untouched) when sdf <= -mu.

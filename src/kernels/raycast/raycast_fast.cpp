@@ -1,11 +1,14 @@
-// Fast raycast: rows in parallel, and empty-space skipping. The volume is tiled in 8^3-voxel
-// bricks (Volume::occupancy); a sample inside a brick of cells that reads no voxel below
-// kSkipTsdfPacked is never interpolated (raycast_march_skipping), and runs of such samples cost
-// one compare each. Every sample that is interpolated is ref's sample at ref's t, so the maps
-// equal ref's bit for bit; only the work differs.
+// Fast raycast: rows in parallel, and empty-space skipping. Volume::occupancy says which blocks
+// of trilinear cells may read a voxel below kSkipTsdfPacked (4^3 sub-bricks) and, per 8^3 brick,
+// how many bricks away the nearest such block is. A sample in an empty region is never
+// interpolated (raycast_march_skipping), and the march jumps over the whole empty cube of bricks
+// around it in a few float operations. Every sample that is interpolated is ref's sample at
+// ref's t, so the maps equal ref's bit for bit; only the work differs.
 #include <cmath>
+#include <cstdlib>
 #include <limits>
 #include <string>
+#include <vector>
 
 #include "kernels/fast.hpp"
 #include "kernels/raycast/raycast_math.hpp"
@@ -13,8 +16,9 @@
 namespace hf::fast {
 namespace {
 
-constexpr int kShift = BrickOccupancy::kShift;
-constexpr int kBrick = 1 << kShift;
+constexpr int kShift = BrickOccupancy::kShift, kSubShift = BrickOccupancy::kSubShift;
+constexpr int kSub = 1 << kSubShift;
+constexpr double kInf = std::numeric_limits<double>::infinity();
 
 void check_inputs(const Volume& vol, const RaycastParams& p, int width, int height) {
   const long long n = vol.resolution;
@@ -23,36 +27,46 @@ void check_inputs(const Volume& vol, const RaycastParams& p, int width, int heig
                      std::to_string(vol.voxels.size()) + " voxels (needs resolution^3 > 0)");
   if (!(vol.size_m > 0) || !std::isfinite(vol.size_m))
     throw InputError("raycast: volume size " + std::to_string(vol.size_m) + " m must be positive and finite");
-  // A zero or NaN step would march forever.
+  // A zero or NaN step would march forever (ref would hang).
   if (!(p.mu_m > 0) || !std::isfinite(p.mu_m))
     throw InputError("raycast: mu_m " + std::to_string(p.mu_m) + " must be positive and finite");
   if (std::isnan(p.near_m) || std::isnan(p.far_m)) throw InputError("raycast: near_m / far_m must not be NaN");
   if (width < 0 || height < 0) throw InputError("raycast: negative image size");
 }
 
-/// Recomputes every brick's voxel mask from the voxels (after writes the cache did not see).
+/// A ray's t stays below min(far, the box's exit), and the box's exit is below |origin| + 2 size
+/// (dir has camera z = 1, so |dir| >= 1); a step under a float ulp there would never advance
+/// (ref would march forever too).
+void check_steps(const Vec3f& origin, float size, float voxel, float coarse, float far) {
+  const float max_t = std::fmin(std::fabs(far), std::sqrt(dot(origin, origin)) + 2 * size);
+  if (!(std::fmin(voxel, coarse) > max_t * 2.4e-7f))
+    throw InputError("raycast: steps (voxel " + std::to_string(voxel) + " m, 0.75 mu " + std::to_string(coarse) +
+                     " m) too small to advance a ray " + std::to_string(max_t) + " m long in float");
+}
+
+/// Recomputes every sub-brick's voxel mask from the voxels (after writes the cache did not see).
 void rescan_masks(const Volume& vol) {
   BrickOccupancy& occ = vol.occupancy;
   const int n = vol.resolution;
   occ.reset(n);
-  const int nb = occ.bricks;
+  const int ns = occ.sub_bricks;
   const Voxel* vox = vol.voxels.data();
   uint8_t* masks = occ.voxel_masks.data();
 #pragma omp parallel for schedule(dynamic, 1)
-  for (int bz = 0; bz < nb; ++bz) {  // a thread owns a layer of bricks: no shared writes
-    for (int z = bz * kBrick; z < std::min(n, (bz + 1) * kBrick); ++z) {
+  for (int sz = 0; sz < ns; ++sz) {  // a thread owns a layer of sub-bricks: no shared writes
+    for (int z = sz * kSub; z < std::min(n, (sz + 1) * kSub); ++z) {
       for (int y = 0; y < n; ++y) {
         const Voxel* row = vox + static_cast<size_t>(z) * n * n + static_cast<size_t>(y) * n;
-        uint8_t* brick_row = masks + (static_cast<size_t>(bz) * nb + (y >> kShift)) * nb;
-        for (int bx = 0; bx < nb; ++bx) {
-          const int x0 = bx * kBrick, x1 = std::min(n, x0 + kBrick);
+        uint8_t* mask_row = masks + (static_cast<size_t>(sz) * ns + (y >> kSubShift)) * ns;
+        for (int sx = 0; sx < ns; ++sx) {
+          const int x0 = sx * kSub, x1 = std::min(n, x0 + kSub);
           bool any = false;
           for (int x = x0; x < x1; ++x) any |= row[x].tsdf < kSkipTsdfPacked;
           if (!any) continue;
           unsigned bits = 0;
           for (int x = x0; x < x1; ++x)
-            if (row[x].tsdf < kSkipTsdfPacked) bits |= brick_subset_bits(x, y, z);
-          brick_row[bx] |= static_cast<uint8_t>(bits);
+            if (row[x].tsdf < kSkipTsdfPacked) bits |= brick_subset_bits(x, y, z, kSubShift);
+          mask_row[sx] |= static_cast<uint8_t>(bits);
         }
       }
     }
@@ -61,53 +75,130 @@ void rescan_masks(const Volume& vol) {
   occ.cells_valid = false;
 }
 
-/// Derives the per-cell-brick flags the march reads from the voxel masks.
+/// Derives what the march reads from the voxel masks: which sub-bricks of cells may read a
+/// voxel below kSkipTsdfPacked (sub_cells), and per brick the Chebyshev distance to the nearest
+/// brick holding one (distance), so that every brick less than that distance away is empty.
 void derive_cells(const Volume& vol) {
   BrickOccupancy& occ = vol.occupancy;
-  const int nb = occ.bricks;
+  const int nb = occ.bricks, ns = occ.sub_bricks;
   const uint8_t* masks = occ.voxel_masks.data();
-  uint8_t* cells = occ.cells.data();
-  auto mask_at = [&](int i, int j, int k) -> unsigned {
-    return masks[(static_cast<size_t>(k) * nb + j) * nb + i];
-  };
+  uint8_t* sub = occ.sub_cells.data();
+  uint8_t* dist = occ.distance.data();
+  auto at = [nb](int i, int j, int k) { return (static_cast<size_t>(k) * nb + j) * nb + i; };
+  // Sub-bricks of cells, a row at a time so that it vectorises; missing neighbours are zeros.
+  static thread_local std::vector<uint8_t> occupied, zero;
+  occupied.resize(static_cast<size_t>(ns) * ns * ns);
+  zero.assign(ns + 1, 0);
+  uint8_t* sub_occ = occupied.data();
+  const uint8_t* zeros = zero.data();
 #pragma omp parallel for schedule(static)
-  for (int bz = 0; bz < nb; ++bz)
-    for (int by = 0; by < nb; ++by)
-      for (int bx = 0; bx < nb; ++bx)
-        cells[(static_cast<size_t>(bz) * nb + by) * nb + bx] = cell_brick_occupied(mask_at, nb, bx, by, bz);
+  for (int k = 0; k < ns; ++k) {
+    for (int j = 0; j < ns; ++j) {
+      auto row = [&](int jj, int kk) { return jj < ns && kk < ns ? masks + (static_cast<size_t>(kk) * ns + jj) * ns : zeros; };
+      const uint8_t *r00 = row(j, k), *r01 = row(j + 1, k), *r10 = row(j, k + 1), *r11 = row(j + 1, k + 1);
+      uint8_t* out = sub_occ + (static_cast<size_t>(k) * ns + j) * ns;
+#pragma omp simd
+      for (int i = 0; i < ns - 1; ++i)
+        out[i] = cell_block_occupied(r00[i], r00[i + 1], r01[i], r01[i + 1], r10[i], r10[i + 1], r11[i], r11[i + 1]);
+      const int i = ns - 1;  // no +x neighbour
+      out[i] = cell_block_occupied(r00[i], 0, r01[i], 0, r10[i], 0, r11[i], 0);
+    }
+  }
+  // Per brick: its sub-bricks' bits, then along x the 1D distance to the nearest occupied brick.
+#pragma omp parallel for schedule(static)
+  for (int bz = 0; bz < nb; ++bz) {
+    for (int by = 0; by < nb; ++by) {
+      // Bit dx + 2 dy + 4 dz from sub-brick (2 bx + dx, 2 by + dy, 2 bz + dz); missing ones are 0.
+      auto row = [&](int dy, int dz) {
+        const int j = 2 * by + dy, k = 2 * bz + dz;
+        return j < ns && k < ns ? sub_occ + (static_cast<size_t>(k) * ns + j) * ns : zeros;
+      };
+      const uint8_t *r00 = row(0, 0), *r10 = row(1, 0), *r01 = row(0, 1), *r11 = row(1, 1);
+      for (int bx = 0; bx < nb; ++bx) {
+        const int i = 2 * bx, i1 = std::min(2 * bx + 1, ns);  // index ns reads a zero (padding)
+        auto at_i1 = [&](const uint8_t* r) { return i1 < ns ? r[i1] : 0; };
+        sub[at(bx, by, bz)] = static_cast<uint8_t>(r00[i] | at_i1(r00) << 1 | r10[i] << 2 | at_i1(r10) << 3 |
+                                                   r01[i] << 4 | at_i1(r01) << 5 | r11[i] << 6 | at_i1(r11) << 7);
+      }
+      uint8_t* line = dist + at(0, by, bz);
+      const uint8_t* sub_line = sub + at(0, by, bz);
+      int d = 255;
+      for (int bx = 0; bx < nb; ++bx) {
+        d = sub_line[bx] ? 0 : std::min(d + 1, 255);
+        line[bx] = static_cast<uint8_t>(d);
+      }
+      d = 255;
+      for (int bx = nb - 1; bx >= 0; --bx) {
+        d = std::min(d + 1, static_cast<int>(line[bx]));
+        line[bx] = static_cast<uint8_t>(d);
+      }
+    }
+  }
+  // The L-infinity distance transform is separable: after x, d(x, y, z) = min_y' max(|y - y'|,
+  // d(x, y', z)) along y (into tmp), then the same along z (back); x is the contiguous axis.
+  static thread_local std::vector<uint8_t> tmp;
+  tmp.resize(occ.distance.size());
+  auto min_max_pass = [nb](const uint8_t* in, uint8_t* out, size_t stride_line, size_t stride_other) {
+#pragma omp parallel for schedule(static)
+    for (int o = 0; o < nb; ++o) {
+      for (int l = 0; l < nb; ++l) {
+        uint8_t* dst = out + o * stride_other + l * stride_line;
+        for (int bx = 0; bx < nb; ++bx) dst[bx] = 255;
+        for (int l2 = 0; l2 < nb; ++l2) {
+          const uint8_t* src = in + o * stride_other + l2 * stride_line;
+          const uint8_t gap = static_cast<uint8_t>(std::min(std::abs(l - l2), 255));
+#pragma omp simd
+          for (int bx = 0; bx < nb; ++bx) dst[bx] = std::min(dst[bx], std::max(gap, src[bx]));
+        }
+      }
+    }
+  };
+  const size_t row = nb, slice = static_cast<size_t>(nb) * nb;
+  min_max_pass(dist, tmp.data(), row, slice);  // lines along y, one per (x, z)
+  min_max_pass(tmp.data(), dist, slice, row);  // lines along z, one per (x, y)
   occ.cells_valid = true;
 }
 
 void update_occupancy(const Volume& vol) {
   const BrickOccupancy& occ = vol.occupancy;
-  const int nb = (vol.resolution + kBrick - 1) >> kShift;
-  const size_t count = static_cast<size_t>(nb) * nb * nb;
-  if (!occ.masks_valid || occ.bricks != nb || occ.voxel_masks.size() != count) rescan_masks(vol);
-  if (!occ.cells_valid || occ.cells.size() != count) derive_cells(vol);
+  const int n = vol.resolution;
+  const int nb = (n + (1 << kShift) - 1) >> kShift, ns = (n + kSub - 1) >> kSubShift;
+  const size_t bricks = static_cast<size_t>(nb) * nb * nb, subs = static_cast<size_t>(ns) * ns * ns;
+  if (!occ.masks_valid || occ.bricks != nb || occ.sub_bricks != ns || occ.voxel_masks.size() != subs ||
+      occ.sub_cells.size() != bricks || occ.distance.size() != bricks)
+    rescan_masks(vol);
+  if (!occ.cells_valid) derive_cells(vol);
 }
 
-/// The ray parameters [t_lo, t_hi) over which origin + t dir stays inside brick (b[0], b[1], b[2])
-/// of cells shrunk by 1 % of a voxel on each side, so that samples computed in float there
-/// (position error ~1e-4 voxel) fall in that brick. The outer bricks extend to infinity, as the
-/// interpolation clamps to the volume.
-void brick_interval(const Vec3f& origin, const Vec3f& dir, const int (&b)[3], int nb, float inv_voxel,
-                    double& t_lo, double& t_hi) {
-  constexpr double kInf = std::numeric_limits<double>::infinity();
-  constexpr double kMargin = 0.01;  // voxels
-  const double o[3] = {origin.x, origin.y, origin.z}, d[3] = {dir.x, dir.y, dir.z};
-  const double voxel = 1.0 / inv_voxel;
-  t_lo = -kInf;
-  t_hi = kInf;
-  for (int a = 0; a < 3; ++a) {
-    if (d[a] == 0) continue;  // the coordinate stays the current sample's
-    // Cells [8b, 8b + 8) have sx = p / voxel - 0.5 in [8b, 8b + 8).
-    const double lo = b[a] == 0 ? -kInf : (b[a] * kBrick + 0.5 + kMargin) * voxel;
-    const double hi = b[a] == nb - 1 ? kInf : ((b[a] + 1) * kBrick + 0.5 - kMargin) * voxel;
-    const double t0 = (lo - o[a]) / d[a], t1 = (hi - o[a]) / d[a];
-    t_lo = std::max(t_lo, std::min(t0, t1));
-    t_hi = std::min(t_hi, std::max(t0, t1));
+/// One axis of a ray, for the parameter interval over which it stays inside a range of cells.
+/// A sample at t has cell coordinate sx = p / voxel - 0.5 with p = o + t d, so the face sx = c
+/// is crossed at t = c k1 + k0 (k1 = voxel / d, k0 = (voxel / 2 - o) / d). Faces are pulled
+/// inwards by 1 % of a voxel (km), so that samples computed in float inside the interval
+/// (position error ~1e-4 voxel) fall inside the range.
+struct RayAxis {
+  double k0 = 0, k1 = 0, km = 0;
+  bool moves = false, up = false;  // d != 0 (else the coordinate stays the sample's), d > 0
+
+  RayAxis(float o, float d, double voxel) {
+    constexpr double kMargin = 0.01;  // voxels
+    moves = d != 0;
+    if (!moves) return;
+    up = d > 0;
+    const double inv = 1.0 / d;
+    k1 = voxel * inv;
+    k0 = (0.5 * voxel - o) * inv;
+    km = kMargin * std::fabs(k1);
   }
-}
+  /// Narrows [t_lo, t_hi) to where the cell coordinate lies in [lo, hi); a side whose block is
+  /// the outermost extends to infinity (the interpolation clamps to the volume).
+  void narrow(int lo, int hi, bool lo_outer, bool hi_outer, double& t_lo, double& t_hi) const {
+    if (!moves) return;
+    const double t_in = (up ? lo_outer : hi_outer) ? -kInf : (up ? lo : hi) * k1 + k0 + km;
+    const double t_out = (up ? hi_outer : lo_outer) ? kInf : (up ? hi : lo) * k1 + k0 - km;
+    t_lo = std::max(t_lo, t_in);
+    t_hi = std::min(t_hi, t_out);
+  }
+};
 
 }  // namespace
 
@@ -118,15 +209,18 @@ void raycast(Image<Vec3f>& vertex, Image<Vec3f>& normal, int width, int height, 
   normal.resize(width, height);
   update_occupancy(vol);
   const int n = vol.resolution, nb = vol.occupancy.bricks;
-  const uint8_t* cells = vol.occupancy.cells.data();
+  const uint8_t* distance = vol.occupancy.distance.data();
+  const uint8_t* sub_cells = vol.occupancy.sub_cells.data();
   const Voxel* vox = vol.voxels.data();
   const float voxel = vol.voxel_size_m(), inv_voxel = 1.0f / voxel, max_cell = static_cast<float>(n - 1);
+  const double voxel_d = 1.0 / inv_voxel;  // the voxel pitch the cell index uses
   auto fetch = [vox, n](int x, int y, int z) {
     return vox[static_cast<size_t>(x) + static_cast<size_t>(y) * n + static_cast<size_t>(z) * n * n].tsdf_float();
   };
   auto interp = [&](const Vec3f& q) { return volume_interp(fetch, n, inv_voxel, q); };
   const Rigid<float> T = to_rigid(pose);
   const Vec3f origin{T.t[0], T.t[1], T.t[2]};
+  if (std::isfinite(dot(origin, origin))) check_steps(origin, vol.size_m, voxel, 0.75f * p.mu_m, p.far_m);
 #pragma omp parallel for schedule(dynamic, 1)
   for (int y = 0; y < height; ++y) {
     for (int x = 0; x < width; ++x) {
@@ -135,18 +229,32 @@ void raycast(Image<Vec3f>& vertex, Image<Vec3f>& normal, int width, int height, 
       const Vec3f dir = rotate(T, Vec3f{(x - K.cx) / K.fx, (y - K.cy) / K.fy, 1.0f});
       float t_near, t_far;
       if (!ray_box(origin, dir, vol.size_m, p.near_m, p.far_m, t_near, t_far)) continue;
-      // Samples with t in [t_lo, t_hi) lie in the last empty brick found (none yet).
-      double t_lo = 1, t_hi = 0;
-      auto far = [&](const Vec3f& q, float t) {
-        if (t >= t_lo && t < t_hi) return true;
-        // The sample's cell exactly as volume_interp finds it (clamped as its corners are).
-        const float s[3] = {q.x * inv_voxel - 0.5f, q.y * inv_voxel - 0.5f, q.z * inv_voxel - 0.5f};
-        int b[3];
-        for (int a = 0; a < 3; ++a)
-          b[a] = static_cast<int>(std::fmin(std::fmax(std::floor(s[a]), 0.0f), max_cell)) >> kShift;
-        if (cells[(static_cast<size_t>(b[2]) * nb + b[1]) * nb + b[0]]) return false;
-        brick_interval(origin, dir, b, nb, inv_voxel, t_lo, t_hi);
-        return true;
+      const RayAxis ax(origin.x, dir.x, voxel_d), ay(origin.y, dir.y, voxel_d), az(origin.z, dir.z, voxel_d);
+      // The cell coordinate exactly as volume_interp clamps it: floor(s) clamped to [0, n - 1]
+      // equals the truncation of s clamped to [0, n - 1] (they differ only below 0).
+      auto cell = [max_cell](float s) {
+        s = s > 0 ? s : 0;  // also maps NaN to 0
+        return static_cast<int>(s < max_cell ? s : max_cell);
+      };
+      // Returns how far the samples from t on are vouched for (see raycast_march_skipping).
+      auto far = [&](float t) -> double {
+        const Vec3f q = origin + dir * t;
+        const int cx = cell(q.x * inv_voxel - 0.5f), cy = cell(q.y * inv_voxel - 0.5f),
+                  cz = cell(q.z * inv_voxel - 0.5f);
+        const int bx = cx >> kShift, by = cy >> kShift, bz = cz >> kShift;
+        const size_t bi = (static_cast<size_t>(bz) * nb + by) * nb + bx;
+        if (const int r = distance[bi] - 1; r >= 1) {
+          // The cube of bricks [b - r, b + r]^3 is empty: vouch for the ray's stretch inside it.
+          double t_lo = -kInf, t_hi = kInf;
+          ax.narrow((bx - r) << kShift, (bx + r + 1) << kShift, bx - r <= 0, bx + r >= nb - 1, t_lo, t_hi);
+          ay.narrow((by - r) << kShift, (by + r + 1) << kShift, by - r <= 0, by + r >= nb - 1, t_lo, t_hi);
+          az.narrow((bz - r) << kShift, (bz + r + 1) << kShift, bz - r <= 0, bz + r >= nb - 1, t_lo, t_hi);
+          if (t >= t_lo && t_hi > t) return t_hi;  // else within the margin of a face: test this sample
+        }
+        // Near a surface: this sample alone, by its sub-brick of cells.
+        const int bit = ((cx >> kSubShift) & 1) | ((cy >> kSubShift) & 1) << 1 | ((cz >> kSubShift) & 1) << 2;
+        if (sub_cells[bi] >> bit & 1) return -kInf;  // may read a voxel near a surface: evaluate
+        return static_cast<double>(t) + (std::fabs(static_cast<double>(t)) + 1.0) * 1e-12;  // just above t
       };
       const float t = raycast_march_skipping(interp, far, origin, dir, t_near, t_far, voxel, 0.75f * p.mu_m);
       if (t < 0) continue;

@@ -91,64 +91,74 @@ inline float raycast_march(const Interp& interp, const Vec3f& origin, const Vec3
 // trilinear interpolation reads has a packed tsdf >= kSkipTsdfPacked: a trilinear blend never
 // leaves its corners' range (each lerp a + (b - a) f with f in [0, 1] stays within [a, b] after
 // rounding; b - a is exact for corners within a factor 2 of each other, Sterbenz), so such a
-// sample is >= 0.81 > 0.8 and
-// raycast_march would neither stop nor switch to fine steps there. The volume is tiled in bricks
-// of 8^3 voxels (BrickOccupancy in types.hpp); a brick of cells (lower corner voxel in the brick)
-// reads its own voxels plus the one-voxel-thick faces of its +x, +y, +z neighbours.
+// sample is >= 0.81 > 0.8 and raycast_march would neither stop nor switch to fine steps there.
+// The volume is tiled in blocks of 2^s voxels per side (BrickOccupancy in types.hpp); a block of
+// cells (cells whose lower corner voxel lies in the block) reads its own voxels plus the
+// one-voxel-thick faces of its +x, +y, +z neighbours.
 
 /// Packed tsdf at or above which a voxel cannot pull a sample below raycast_march's 0.8:
 /// ceil(0.81 * 32766); the 0.01 margin absorbs any rounding of the interpolation.
 constexpr int kSkipTsdfPacked = 26541;
 
-/// Subsets of a brick whose occupancy is tracked: subset m (bit 0: x, bit 1: y, bit 2: z) holds
-/// the voxels whose brick-local coordinate is 0 on every axis in m (m = 0: the whole brick,
-/// m = 1: its x = 0 face, m = 3: its x = y = 0 edge, m = 7: its corner). Returns the bit set
-/// {1 << m : voxel (x, y, z) lies in subset m}.
-inline unsigned brick_subset_bits(int x, int y, int z) {
+/// Subsets of a block of 2^shift voxels per side whose occupancy is tracked: subset m (bit 0: x,
+/// bit 1: y, bit 2: z) holds the voxels whose block-local coordinate is 0 on every axis in m
+/// (m = 0: the whole block, m = 1: its x = 0 face, m = 3: its x = y = 0 edge, m = 7: its
+/// corner). Returns the bit set {1 << m : voxel (x, y, z) lies in subset m}.
+inline unsigned brick_subset_bits(int x, int y, int z, int shift) {
   // Every subset m of the voxel's own face set f is a subset it lies in.
   static constexpr unsigned char kSubsetsOf[8] = {0x01, 0x03, 0x05, 0x0F, 0x11, 0x33, 0x55, 0xFF};
-  const unsigned f = static_cast<unsigned>((x & 7) == 0) | static_cast<unsigned>((y & 7) == 0) << 1 |
-                     static_cast<unsigned>((z & 7) == 0) << 2;
+  const int low = (1 << shift) - 1;
+  const unsigned f = static_cast<unsigned>((x & low) == 0) | static_cast<unsigned>((y & low) == 0) << 1 |
+                     static_cast<unsigned>((z & low) == 0) << 2;
   return kSubsetsOf[f];
 }
 
-/// Whether the brick of cells (bx, by, bz) may read a voxel below kSkipTsdfPacked: its cells
-/// read voxels [8b, 8b + 8] per axis (clamped to the volume), i.e. brick b whole and, for each
-/// offset d in {0, 1}^3 \ {0}, the subset d of brick b + d. mask_at(i, j, k) gives a brick's
-/// voxel_masks byte; bricks outside [0, bricks) do not exist (the clamp reads inside).
-template <class MaskAt>
-inline bool cell_brick_occupied(const MaskAt& mask_at, int bricks, int bx, int by, int bz) {
-  unsigned any = 0;
-  for (int m = 0; m < 8; ++m) {
-    const int i = bx + (m & 1), j = by + ((m >> 1) & 1), k = bz + (m >> 2);
-    if (i < bricks && j < bricks && k < bricks) any |= mask_at(i, j, k) & (1u << m);
-  }
-  return any != 0;
+/// Whether a block b of cells may read a voxel below kSkipTsdfPacked: its cells read voxels
+/// [2^s b, 2^s (b + 1)] per axis (clamped to the volume), i.e. block b whole and, for each offset
+/// d in {0, 1}^3 \ {0}, the subset d of block b + d. m_d is the voxel_masks byte of block b + d
+/// (d = dx + 2 dy + 4 dz), 0 for a block outside the volume (the clamp reads inside).
+inline bool cell_block_occupied(unsigned m0, unsigned m1, unsigned m2, unsigned m3, unsigned m4, unsigned m5,
+                                unsigned m6, unsigned m7) {
+  return ((m0 & 0x01) | (m1 & 0x02) | (m2 & 0x04) | (m3 & 0x08) | (m4 & 0x10) | (m5 & 0x20) | (m6 & 0x40) |
+          (m7 & 0x80)) != 0;
 }
 
-/// raycast_march, with samples that `far(p, t)` vouches for (true only when interp(p) >= 0.8 is
-/// guaranteed, p = origin + dir t) left unevaluated. Same samples, same step switches and the
-/// same result bit for bit as raycast_march: a vouched sample neither stops the march nor
-/// switches to fine steps there, and its value is computed only when the next sample crosses
-/// zero and the crossing needs it.
+/// The last term below `limit` of t_0 = t, t_(k+1) = fl(t_k + step): the float values the march
+/// loop `for (; t < limit; t += step)` visits, so that skipping samples keeps ref's sample
+/// positions bit for bit. One float addition per skipped sample: that is what replaces the
+/// interpolation ref does there. Requires t < limit and t + step > t.
+inline float float_steps_below(float t, float step, double limit) {
+  for (float next = t + step; next < limit; next = t + step) t = next;
+  return t;
+}
+
+/// raycast_march, with samples known to lie far from any surface left unevaluated: far(t)
+/// returns a ray parameter L; L > t vouches that the samples at t and at every later t' < L have
+/// interp(origin + dir t') >= 0.8 (L <= t: evaluate the sample). Same samples (the same float
+/// additions of the step, stepped over by float_steps_below), same step switches and the same
+/// result bit for bit as raycast_march: a vouched sample neither stops the march nor switches
+/// to fine steps, and its value is computed only when the next sample crosses zero.
 template <class Interp, class Far>
 inline float raycast_march_skipping(const Interp& interp, const Far& far, const Vec3f& origin, const Vec3f& dir,
                                     float t_near, float t_far, float fine_step, float coarse_step) {
   float t = t_near;
-  Vec3f p = origin + dir * t;
-  bool known = !far(p, t);  // f_t holds the value of the sample at t_prev
-  float f_t = known ? interp(p) : 1.0f;
-  if (!(f_t > 0)) return -1.0f;
+  double vouched = far(t);
+  bool known = !(vouched > t);  // whether f_t holds the value of the sample at t_prev
+  float f_t = known ? interp(origin + dir * t) : 1.0f;
+  if (!(f_t > 0)) return -1.0f;  // starting inside or behind a surface: no visible crossing
   float step = f_t < 0.8f ? fine_step : coarse_step;
+  if (!known) t = float_steps_below(t, step, std::min<double>(vouched, t_far));
   float t_prev = t;
   for (t += step; t < t_far; t += step) {
-    p = origin + dir * t;
-    if (far(p, t)) {
-      known = false;
+    vouched = far(t);
+    if (vouched > t) {
+      // A stretch beyond the next sample: jump to its last sample (else only this one is vouched).
+      if (vouched > static_cast<double>(t) + step) t = float_steps_below(t, step, std::min<double>(vouched, t_far));
       t_prev = t;
+      known = false;
       continue;
     }
-    const float f_tt = interp(p);
+    const float f_tt = interp(origin + dir * t);
     if (f_tt < 0) {
       if (!known) f_t = interp(origin + dir * t_prev);
       return t + step * f_tt / (f_t - f_tt);

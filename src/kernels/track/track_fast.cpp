@@ -1,15 +1,17 @@
-// track and the fused track + reduce of the fast schedule. Rows run in parallel (OpenMP, static
-// schedule); every pixel does exactly ref's float operations in ref's order (the same math calls),
-// so track's output equals ref bit for bit. The fused kernel writes no per-pixel image: each row
-// sums its pixels in double into its own slot, and the rows are added in row order afterwards, so
-// the sums do not depend on the thread count and differ from ref's single running sum only by
-// double rounding (relative ~1e-15).
+// track and the fused track + reduce of the fast schedule. Rows run in parallel (OpenMP); every
+// pixel does exactly ref's float operations in ref's order (the same math calls), so track's output
+// equals ref's bit for bit. The fused kernel writes no per-pixel image: each row packs its inliers
+// and sums them in double, two pixels per SIMD step (reduce_rows.hpp), into the row's own slot; the
+// rows are then added in row order. The sums are therefore the same for any thread count or
+// schedule, and differ from ref's single running double sum only by rounding (measured ~1e-13
+// relative). The association itself stays scalar: a 4-lane SSE2 version measured no faster (the
+// 24 broadcast pose coefficients and the AoS transposes spill the 16 registers).
 #include <string>
-#include <vector>
 
 #include "kernels/camera_math.hpp"
 #include "kernels/fast.hpp"
 #include "kernels/reduce/reduce_math.hpp"
+#include "kernels/reduce/reduce_rows.hpp"
 #include "kernels/track/track_math.hpp"
 
 namespace hf::fast {
@@ -30,6 +32,9 @@ TrackFrame make_frame(const Image<Vec3f>& vertex, const Image<Vec3f>& normal, co
                       const Image<Vec3f>& ref_normal, const Pose& pose, const Pose& ref_pose,
                       const Intrinsics& ref_K, const TrackParams& p, const char* kernel) {
   auto size = [](const Image<Vec3f>& i) { return std::to_string(i.width) + "x" + std::to_string(i.height); };
+  if (vertex.width < 0 || vertex.height < 0 || ref_vertex.width < 0 || ref_vertex.height < 0)
+    throw InputError(std::string(kernel) + ": negative image size (vertex map " + size(vertex) + ", model " +
+                     size(ref_vertex) + ")");
   if (normal.width != vertex.width || normal.height != vertex.height || normal.size() != vertex.size() ||
       vertex.size() != static_cast<size_t>(vertex.width) * static_cast<size_t>(vertex.height))
     throw InputError(std::string(kernel) + ": normal map is " + size(normal) + ", vertex map " + size(vertex));
@@ -43,8 +48,9 @@ TrackFrame make_frame(const Image<Vec3f>& vertex, const Image<Vec3f>& normal, co
 }
 
 /// One pixel's association, the same calls in the same order as ref::track. Fills error and J
-/// on an inlier only.
-inline int track_pixel(const TrackFrame& f, const Vec3f& v, const Vec3f& n, float& error, float (&J)[6]) {
+/// on an inlier only. Always inlined: as a call it costs 60 % (measured 13 vs 8 ns per pixel).
+[[gnu::always_inline]] inline int track_pixel(const TrackFrame& f, const Vec3f& v, const Vec3f& n, float& error,
+                                              float (&J)[6]) {
   if (!valid_normal(n)) return kTrackNoInput;
   const Vec3f p_world = transform(f.T, v);
   int px, py;
@@ -55,13 +61,6 @@ inline int track_pixel(const TrackFrame& f, const Vec3f& v, const Vec3f& n, floa
   return track_residual(p_world, rotate(f.T, n), f.ref_vertex[i], ref_n, f.dist, f.normal_thr, error, J);
 }
 
-/// 32 partial sums per row, owned by the calling thread and grown only when a taller image comes.
-double* row_sums(int rows) {
-  static thread_local std::vector<double> buf;
-  if (buf.size() < 32 * static_cast<size_t>(rows)) buf.resize(32 * static_cast<size_t>(rows));
-  return buf.data();
-}
-
 }  // namespace
 
 void track(Image<TrackData>& out, const Image<Vec3f>& vertex, const Image<Vec3f>& normal,
@@ -70,7 +69,9 @@ void track(Image<TrackData>& out, const Image<Vec3f>& vertex, const Image<Vec3f>
   const TrackFrame f = make_frame(vertex, normal, ref_vertex, ref_normal, pose, ref_pose, ref_K, p, "track");
   out.resize(vertex.width, vertex.height);
   const int w = vertex.width, h = vertex.height;
-#pragma omp parallel for schedule(static)
+  // Pixels are independent, so the schedule cannot change the output; dynamic keeps both threads
+  // busy when another process takes one of the two cores for a while.
+#pragma omp parallel for schedule(dynamic, 8)
   for (int y = 0; y < h; ++y) {
     const Vec3f* v = &vertex.data[static_cast<size_t>(y) * w];
     const Vec3f* n = &normal.data[static_cast<size_t>(y) * w];
@@ -88,18 +89,21 @@ void track_reduce(ReduceSums& out, const Image<Vec3f>& vertex, const Image<Vec3f
                   const Pose& ref_pose, const Intrinsics& ref_K, const TrackParams& p) {
   const TrackFrame f = make_frame(vertex, normal, ref_vertex, ref_normal, pose, ref_pose, ref_K, p, "track_reduce");
   const int w = vertex.width, h = vertex.height;
-  double* rows = row_sums(h);
-#pragma omp parallel for schedule(static)
+  double* rows = fast_detail::thread_row_sums(h);
+  // Each row's sums land in its own slot, so any schedule gives the same result; dynamic lets a
+  // thread that was descheduled by another process fall behind without stalling the other.
+#pragma omp parallel for schedule(dynamic, 8)
   for (int y = 0; y < h; ++y) {
     const Vec3f* v = &vertex.data[static_cast<size_t>(y) * w];
     const Vec3f* n = &normal.data[static_cast<size_t>(y) * w];
-    double s[32] = {};
+    fast_detail::RowSums r = fast_detail::begin_row(w);
     for (int x = 0; x < w; ++x) {
-      float e = 0, J[6] = {};
+      float e, J[6];
       const int code = track_pixel(f, v[x], n[x], e, J);
-      reduce_accumulate(s, code, e, J);
+      if (code == kTrackInlier) r.add_inlier(e, J);
+      else r.add_failure(code);
     }
-    for (int k = 0; k < 32; ++k) rows[32 * static_cast<size_t>(y) + k] = s[k];
+    r.finish(&rows[32 * static_cast<size_t>(y)]);
   }
   double s[32];
   reduce_combine(s, rows, h);
