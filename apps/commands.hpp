@@ -24,7 +24,7 @@ struct RunOptions {
   std::string out = "hlsfusion_out";
   int ratio = 0, volume_resolution = 0, tracking_rate = 0, integration_rate = 0;
   float volume_size = 0, mu = 0;
-  std::string init_pose, schedule = "ref", config_file;
+  std::string init_pose, schedule = "fast", config_file;
   bool quiet = false;
   bool no_renders = false;
 };

@@ -127,7 +127,7 @@ TEST_F(Cli, SyntheticRunWritesEveryOutput) {
                         "ate_rmse_m", "ate_mean_m", "ate_median_m", "ate_max_m", "rpe_trans_m", "rpe_rot_deg"})
     EXPECT_TRUE(j.contains(k)) << k;
   EXPECT_EQ(j["frames"], 8);
-  EXPECT_EQ(j["schedule"]["raycast"], "ref");
+  EXPECT_EQ(j["schedule"]["raycast"], "fast");  // the default
   EXPECT_TRUE(j["kernel_ms"].contains("bilateral_filter"));
   std::ifstream traj(path("o/trajectory.tum"));
   int lines = 0;
