@@ -46,6 +46,17 @@ inline Vec3f volume_gradient(const Fetch& fetch, int n, float inv_voxel, float v
   return {at(voxel, 0, 0) - at(-voxel, 0, 0), at(0, voxel, 0) - at(0, -voxel, 0), at(0, 0, voxel) - at(0, 0, -voxel)};
 }
 
+/// The surface sample of a hit at ray parameter t: vertex = origin + t dir and normal =
+/// normalize(gradient), left as given (invalid) when the gradient vanishes.
+template <class Fetch>
+inline void raycast_surface(const Fetch& fetch, int n, float inv_voxel, float voxel, const Vec3f& origin,
+                            const Vec3f& dir, float t, Vec3f& vertex, Vec3f& normal) {
+  vertex = origin + dir * t;
+  const Vec3f g = volume_gradient(fetch, n, inv_voxel, voxel, vertex);
+  const float len2 = dot(g, g);
+  if (len2 > 0) normal = g * (1.0f / std::sqrt(len2));
+}
+
 /// Ray parameter interval [t_near, t_far] of origin + t dir inside the box [0, size]^3, clipped
 /// to [near, far] (slab method). Returns false when empty.
 inline bool ray_box(const Vec3f& origin, const Vec3f& dir, float size, float near, float far, float& t_near,

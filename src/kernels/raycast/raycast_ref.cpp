@@ -23,11 +23,7 @@ void raycast(Image<Vec3f>& vertex, Image<Vec3f>& normal, int width, int height, 
       if (!ray_box(origin, dir, vol.size_m, p.near_m, p.far_m, t_near, t_far)) continue;
       const float t = raycast_march(interp, origin, dir, t_near, t_far, voxel, 0.75f * p.mu_m);
       if (t < 0) continue;
-      const Vec3f hit = origin + dir * t;
-      const Vec3f g = volume_gradient(fetch, n, inv_voxel, voxel, hit);
-      const float len2 = dot(g, g);
-      vertex(x, y) = hit;
-      if (len2 > 0) normal(x, y) = g * (1.0f / std::sqrt(len2));
+      raycast_surface(fetch, n, inv_voxel, voxel, origin, dir, t, vertex(x, y), normal(x, y));
     }
   }
 }
