@@ -75,9 +75,7 @@ int bench_command(const BenchOptions& o) {
   auto data = open_source(src);
   const io::DatasetInfo& info = data->info();
   Config cfg;
-  cfg.input_width = info.width;
-  cfg.input_height = info.height;
-  cfg.camera = info.camera;
+  apply_dataset(cfg, info);
   if (info.suggested_init_pose) cfg.init_pose = *info.suggested_init_pose;
   cfg.compute_ratio = o.ratio;
   cfg.volume_resolution = o.volume_resolution;
@@ -158,11 +156,7 @@ int bench_command(const BenchOptions& o) {
     std::printf("%s: median %.2f ms, p90 %.2f ms, %.1f FPS, peak RSS %.0f MiB, tracked %d/%zu\n", r.name.c_str(), med,
                 percentile(r.frame_ms, 0.9), med > 0 ? 1000.0 / med : 0.0, r.peak_rss_mib, r.tracked, n);
   }
-  if (!o.json.empty()) {
-    std::ofstream out(o.json);
-    if (!out) throw InputError(o.json + ": cannot write");
-    out << j.dump(2) << "\n";
-  }
+  if (!o.json.empty()) write_json(o.json, j);
   return 0;
 }
 

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <sstream>
 
 #include "hlsfusion/types.hpp"
@@ -45,6 +46,13 @@ size_t frames_to_process(long long requested, bool given, size_t available) {
   if (given && requested <= 0) throw UsageError("--frames must be a positive number of frames (got " + std::to_string(requested) + ")");
   if (!given) return available;
   return std::min(static_cast<size_t>(requested), available);
+}
+
+void write_json(const std::string& path, const nlohmann::json& j) {
+  std::ofstream out(path);
+  if (!out) throw InputError(path + ": cannot write");
+  out << j.dump(2) << "\n";
+  if (!out) throw InputError(path + ": write failed");
 }
 
 void make_directory(const std::string& dir) {

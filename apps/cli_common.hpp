@@ -1,5 +1,6 @@
 #pragma once
 // Helpers shared by the CLI's subcommands.
+#include <nlohmann/json.hpp>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -17,6 +18,9 @@ std::vector<float> parse_numbers(const std::string& text, size_t n, const std::s
 /// Frames to process: all when `requested` is 0 (not given), else min(requested, available);
 /// throws UsageError for a negative or zero --frames.
 size_t frames_to_process(long long requested, bool given, size_t available);
+
+/// Writes `j` pretty-printed to `path`; throws InputError naming it.
+void write_json(const std::string& path, const nlohmann::json& j);
 
 /// Creates the directory (and parents); throws InputError naming it.
 void make_directory(const std::string& dir);

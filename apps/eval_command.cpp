@@ -3,6 +3,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "cli_common.hpp"
 #include "commands.hpp"
 #include "eval/reconstruction_error.hpp"
 #include "eval/trajectory_error.hpp"
@@ -54,11 +55,7 @@ int eval_command(const EvalOptions& o) {
     j["recon_p95_abs_m"] = e.p95_abs_sdf_m;
     j["recon_completeness"] = e.completeness;
   }
-  if (!o.json.empty()) {
-    std::ofstream out(o.json);
-    if (!out) throw InputError(o.json + ": cannot write");
-    out << j.dump(2) << "\n";
-  }
+  if (!o.json.empty()) write_json(o.json, j);
   return 0;
 }
 

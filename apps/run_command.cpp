@@ -43,9 +43,7 @@ Config build_config(const RunOptions& o, const CLI::App& sub, const io::DatasetI
     const nlohmann::json j = nlohmann::json::parse(in, nullptr, false);
     init_pose_given = j.is_object() && (j.contains("init_pose") || j.contains("init_pose_auto"));
   }
-  cfg.input_width = info.width;
-  cfg.input_height = info.height;
-  cfg.camera = info.camera;
+  apply_dataset(cfg, info);
   if (sub.count("--ratio")) cfg.compute_ratio = o.ratio;
   if (sub.count("--volume-resolution")) cfg.volume_resolution = o.volume_resolution;
   if (sub.count("--volume-size")) cfg.volume_size_m = o.volume_size;

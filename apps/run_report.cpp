@@ -3,6 +3,7 @@
 #include <cmath>
 #include <fstream>
 
+#include "cli_common.hpp"
 #include "io/outputs.hpp"
 #include "io/png.hpp"
 #include "io/synthetic/synthetic.hpp"
@@ -111,11 +112,7 @@ void write_run_outputs(const std::string& dir, const RunReport& r, const Pipelin
   io::write_tum_trajectory(dir + "/trajectory.tum", s.trajectory);
   // The dataset's ground truth beside the estimate, on the same clock, for `hlsfusion eval`.
   if (!info.ground_truth.empty()) io::write_tum_trajectory(dir + "/groundtruth.tum", info.ground_truth);
-  {
-    std::ofstream out(dir + "/summary.json");
-    if (!out) throw InputError(dir + "/summary.json: cannot write");
-    out << r.summary.dump(2) << "\n";
-  }
+  write_json(dir + "/summary.json", r.summary);
   if (no_renders) return;
   io::write_ply(dir + "/mesh.ply", r.mesh);
 

@@ -42,4 +42,10 @@ std::unique_ptr<io::Dataset> open_source(const SourceOptions& o) {
   return io::open_dataset(o.dataset, ov);
 }
 
+void apply_dataset(Config& cfg, const io::DatasetInfo& info) {
+  cfg.input_width = info.width;
+  cfg.input_height = info.height;
+  cfg.camera = info.camera;
+}
+
 }  // namespace hf::cli

@@ -46,6 +46,12 @@ inline Vec3f volume_gradient(const Fetch& fetch, int n, float inv_voxel, float v
   return {at(voxel, 0, 0) - at(-voxel, 0, 0), at(0, voxel, 0) - at(0, -voxel, 0), at(0, 0, voxel) - at(0, 0, -voxel)};
 }
 
+/// World-frame direction of the ray through pixel (x, y): R K^-1 (x, y, 1). Its camera-z is 1, so
+/// the ray parameter is depth along the optical axis (SLAMBench).
+inline Vec3f ray_direction(const Rigid<float>& T, float x, float y, float fx, float fy, float cx, float cy) {
+  return rotate(T, Vec3f{(x - cx) / fx, (y - cy) / fy, 1.0f});
+}
+
 /// The surface sample of a hit at ray parameter t: vertex = origin + t dir and normal =
 /// normalize(gradient), left as given (invalid) when the gradient vanishes.
 template <class Fetch>

@@ -17,8 +17,7 @@ void raycast(Image<Vec3f>& vertex, Image<Vec3f>& normal, int width, int height, 
     for (int x = 0; x < width; ++x) {
       vertex(x, y) = Vec3f{0, 0, 0};
       normal(x, y) = Vec3f{kInvalidNormal, 0, 0};
-      // dir has unit camera-z, so t is depth along the optical axis (SLAMBench).
-      const Vec3f dir = rotate(T, Vec3f{(x - K.cx) / K.fx, (y - K.cy) / K.fy, 1.0f});
+      const Vec3f dir = ray_direction(T, static_cast<float>(x), static_cast<float>(y), K.fx, K.fy, K.cx, K.cy);
       float t_near, t_far;
       if (!ray_box(origin, dir, vol.size_m, p.near_m, p.far_m, t_near, t_far)) continue;
       const float t = raycast_march(interp, origin, dir, t_near, t_far, voxel, 0.75f * p.mu_m);
