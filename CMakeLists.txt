@@ -28,10 +28,22 @@ add_library(hf_core STATIC ${HF_CORE_SRC})
 target_include_directories(hf_core PUBLIC include src)
 target_link_libraries(hf_core PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json)
 
-# hf_kernels: every kernel's math + schedules, and the dispatch switch
-file(GLOB_RECURSE HF_KERNELS_SRC CONFIGURE_DEPENDS src/kernels/*.cpp)
+# hf_hw_csim: the HLS types and streams the hw schedule compiles against. Ours (src/hw/csim)
+# unless HF_VITIS_INCLUDE names the include folder of a Vitis/Vivado HLS install, in which case
+# the same kernel sources build against Xilinx's own ap_fixed.h / hls_stream.h.
+set(HF_VITIS_INCLUDE "" CACHE PATH "Vitis HLS include folder (empty: use src/hw/csim)")
+add_library(hf_hw_csim INTERFACE)
+if(HF_VITIS_INCLUDE)
+  target_include_directories(hf_hw_csim INTERFACE ${HF_VITIS_INCLUDE})
+else()
+  target_include_directories(hf_hw_csim INTERFACE ${PROJECT_SOURCE_DIR}/src/hw/csim)
+endif()
+
+# hf_kernels: every kernel's math + schedules (ref, fast, and the hw drivers with the HLS tops
+# they call), and the dispatch switch
+file(GLOB_RECURSE HF_KERNELS_SRC CONFIGURE_DEPENDS src/kernels/*.cpp src/hw/*.cpp)
 add_library(hf_kernels STATIC ${HF_KERNELS_SRC})
-target_link_libraries(hf_kernels PUBLIC hf_core PRIVATE OpenMP::OpenMP_CXX)
+target_link_libraries(hf_kernels PUBLIC hf_core hf_hw_csim PRIVATE OpenMP::OpenMP_CXX)
 
 # hf_io: datasets, synthetic generator, writers
 file(GLOB_RECURSE HF_IO_SRC CONFIGURE_DEPENDS src/io/*.cpp)
