@@ -37,7 +37,10 @@ if(HF_VITIS_INCLUDE)
   target_include_directories(hf_hw_csim INTERFACE ${HF_VITIS_INCLUDE})
 else()
   target_include_directories(hf_hw_csim INTERFACE ${PROJECT_SOURCE_DIR}/src/hw/csim)
+  target_compile_definitions(hf_hw_csim INTERFACE HF_CSIM_OURS=1)
 endif()
+# HLS pragmas mean nothing to g++.
+target_compile_options(hf_hw_csim INTERFACE -Wno-unknown-pragmas)
 
 # hf_kernels: every kernel's math + schedules (ref, fast, and the hw drivers with the HLS tops
 # they call), and the dispatch switch

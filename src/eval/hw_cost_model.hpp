@@ -1,0 +1,53 @@
+#pragma once
+// Hardware cost model of the hw schedule's designs: cycles from loop trip counts, initiation
+// interval (II) and processing elements (PE) at the thesis's 10 ns clock, and bytes per stream
+// word, beside the thesis's HLS estimates (SPEC.md table 4.1, timing column). Data-dependent
+// designs (integrate's frustum box, raycast's march, track's scratchpad misses) take the figures
+// the C-simulation counted (hf::hw::HwCounters) through HwCostInputs.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace hf::eval {
+
+constexpr double kHwClockNs = 10.0;
+
+struct HwCostInputs {
+  int input_width = 640, input_height = 480;  ///< sensor frame (mm2m_sample's input)
+  int ratio = 2;                              ///< compute size = input / ratio
+  int levels = 3;                             ///< pyramid levels
+  int icp_iterations[3] = {10, 5, 4};         ///< per level (level 0 finest): track+reduce passes
+  int volume_resolution = 256;
+  /// Per-frame figures counted by the C-simulation (0: the model uses its own typical value and
+  /// says so in the formula text).
+  double integrate_voxels_per_frame = 0;
+  double raycast_steps_per_frame = 0;
+  double raycast_brick_fetches_per_frame = 0;
+};
+
+struct HwCostEstimate {
+  std::string kernel;            ///< the thesis's name
+  double cycles = 0;             ///< per frame, all levels / iterations the pipeline runs
+  double ms = 0;                 ///< cycles * kHwClockNs
+  int in_word_bytes = 0;         ///< bytes per input stream word
+  int out_word_bytes = 0;        ///< bytes per output stream word
+  double thesis_ms = -1;         ///< the thesis's HLS estimate for the same sizes (-1: none)
+  std::string formula;           ///< how `cycles` was computed, in words and numbers
+};
+
+// One function per kernel; each is defined in the file of its kernel family
+// (hw_cost_preprocess.cpp, hw_cost_geometry.cpp, hw_cost_tracking.cpp, hw_cost_volume.cpp).
+HwCostEstimate hw_cost_mm2m_sample(const HwCostInputs& in);
+HwCostEstimate hw_cost_bilateral_filter(const HwCostInputs& in);
+HwCostEstimate hw_cost_half_sample(const HwCostInputs& in);
+HwCostEstimate hw_cost_depth2vertex(const HwCostInputs& in);
+HwCostEstimate hw_cost_vertex2normal(const HwCostInputs& in);
+HwCostEstimate hw_cost_track(const HwCostInputs& in);
+HwCostEstimate hw_cost_reduce(const HwCostInputs& in);
+HwCostEstimate hw_cost_integrate(const HwCostInputs& in);
+HwCostEstimate hw_cost_raycast(const HwCostInputs& in);
+
+/// All nine, in pipeline order.
+std::vector<HwCostEstimate> hw_cost_model(const HwCostInputs& in);
+
+}  // namespace hf::eval

@@ -1,0 +1,42 @@
+#pragma once
+// Host-side helpers of the hw drivers (<kernel>_hw.cpp): not synthesizable, never included by
+// src/hw or a <kernel>_hw.hpp.
+#include <stdexcept>
+#include <string>
+
+#include <hls_stream.h>
+
+namespace hf::hw {
+
+/// Stream hygiene of one top call: construct before the call, check() after it. With our
+/// C-simulation library a stream destroyed with data left in it is recorded
+/// (hls::csim::leftover_count()); check() turns any such record made during the call into an
+/// error naming the kernel and the stream. A read from an empty stream already throws
+/// hls::csim::stream_error inside the call. With Xilinx's headers there is nothing to check.
+class StreamHygiene {
+ public:
+  explicit StreamHygiene(const char* kernel) : kernel_(kernel) {
+#ifdef HF_CSIM_OURS
+    before_ = hls::csim::leftover_count();
+#endif
+  }
+  void check() const {
+#ifdef HF_CSIM_OURS
+    if (hls::csim::leftover_count() != before_)
+      throw std::logic_error(std::string("hw ") + kernel_ + ": " + hls::csim::last_leftover());
+#endif
+  }
+
+ private:
+  const char* kernel_;
+  unsigned long long before_ = 0;
+};
+
+/// Throws std::invalid_argument when a runtime size exceeds the top's compile-time maximum.
+inline void check_max(const char* kernel, const char* what, int value, int max) {
+  if (value > max || value < 0)
+    throw std::invalid_argument(std::string("hw ") + kernel + ": " + what + " " + std::to_string(value) +
+                                " exceeds the design's maximum " + std::to_string(max));
+}
+
+}  // namespace hf::hw
