@@ -36,7 +36,8 @@ struct HwCostEstimate {
 };
 
 // One function per kernel; each is defined in the file of its kernel family
-// (hw_cost_preprocess.cpp, hw_cost_geometry.cpp, hw_cost_tracking.cpp, hw_cost_volume.cpp).
+// (hw_cost_images.cpp: mm2m_sample .. vertex2normal; hw_cost_tracking.cpp: track, reduce,
+// integrate; hw_cost_raycast.cpp: raycast). hw_cost_model() is in hw_cost_model.cpp.
 HwCostEstimate hw_cost_mm2m_sample(const HwCostInputs& in);
 HwCostEstimate hw_cost_bilateral_filter(const HwCostInputs& in);
 HwCostEstimate hw_cost_half_sample(const HwCostInputs& in);

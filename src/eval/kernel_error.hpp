@@ -38,8 +38,9 @@ class KernelErrorAccumulator {
 };
 
 // Per-kernel comparisons (valid = what ref's consumers treat as data). Each is defined in the
-// file of its kernel family: kernel_compare_preprocess.cpp (depth maps), _geometry (vertex,
-// normal maps), _tracking (track, reduce), _volume (integrate, raycast).
+// file of its kernel family: kernel_compare_images.cpp (depth, vertex and normal maps; raycast's
+// outputs use compare_vertex / compare_normal too) and kernel_compare_tracking.cpp (track,
+// reduce, integrate's volume).
 
 /// Depth maps (mm2m_sample, bilateral_filter, half_sample): valid = depth > 0.
 KernelError compare_depth(const Image<float>& ref, const Image<float>& test);
