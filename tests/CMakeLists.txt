@@ -23,7 +23,7 @@ endfunction()
 hf_add_test_folder(core unit hf_core)
 hf_add_test_folder(kernels unit hf_kernels hf_io)
 # hw: the HLS kernels' C-simulation testbenches against ref; hw_csim: our ap_fixed / hls::stream
-hf_add_test_folder(hw csim hf_kernels hf_io)
+hf_add_test_folder(hw csim hf_kernels hf_io hf_eval)
 hf_add_test_folder(io unit hf_io hf_eval)
 hf_add_test_folder(eval unit hf_eval hf_io)
 hf_add_test_folder(pipeline e2e hf_pipeline hf_io hf_eval)
