@@ -40,7 +40,8 @@ else()
   target_compile_definitions(hf_hw_csim INTERFACE HF_CSIM_OURS=1)
 endif()
 # HLS pragmas mean nothing to g++.
-target_compile_options(hf_hw_csim INTERFACE -Wno-unknown-pragmas)
+# Variable-length arrays are not synthesizable: sizes must be compile-time maxima.
+target_compile_options(hf_hw_csim INTERFACE -Wno-unknown-pragmas -Werror=vla)
 
 # hf_kernels: every kernel's math + schedules (ref, fast, and the hw drivers with the HLS tops
 # they call), and the dispatch switch

@@ -6,6 +6,7 @@ add_library(hf_test_support INTERFACE)
 target_include_directories(hf_test_support INTERFACE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src)
 target_compile_definitions(hf_test_support INTERFACE
   HF_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared"
+  HF_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   HF_CLI_PATH="$<TARGET_FILE:hlsfusion>")
 
 # One executable per test folder, linking only the layers that folder tests, labelled by folder.
