@@ -39,9 +39,9 @@ else()
   target_include_directories(hf_hw_csim INTERFACE ${PROJECT_SOURCE_DIR}/src/hw/csim)
   target_compile_definitions(hf_hw_csim INTERFACE HF_CSIM_OURS=1)
 endif()
-# HLS pragmas mean nothing to g++.
+# HLS pragmas mean nothing to g++, and the loop labels HLS reports use are never jumped to.
 # Variable-length arrays are not synthesizable: sizes must be compile-time maxima.
-target_compile_options(hf_hw_csim INTERFACE -Wno-unknown-pragmas -Werror=vla)
+target_compile_options(hf_hw_csim INTERFACE -Wno-unknown-pragmas -Wno-unused-label -Werror=vla)
 
 # hf_kernels: every kernel's math + schedules (ref, fast, and the hw drivers with the HLS tops
 # they call), and the dispatch switch
@@ -72,6 +72,9 @@ if(CLI11_FOUND)
   target_link_libraries(hlsfusion PRIVATE CLI11::CLI11)
 endif()
 
+# developer tools (fit_bilateral_exp)
+add_subdirectory(tools)
+
 if(HF_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
@@ -84,3 +87,8 @@ if(HF_BUILD_TESTS)
     set_tests_properties(bench_kernels PROPERTIES LABELS bench)
   endif()
 endif()
+
+# For users with Vitis: `cmake --build build --target hls` runs hls/<kernel>/run_hls.tcl with
+# vitis_hls / vivado_hls when one is on PATH, and otherwise says it skipped them.
+add_custom_target(hls COMMAND ${PROJECT_SOURCE_DIR}/scripts/run_hls.sh WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+                  USES_TERMINAL COMMENT "Vitis HLS: csim / csynth / cosim of every hw kernel")

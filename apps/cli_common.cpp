@@ -80,4 +80,16 @@ void Progress::finish() {
   if (enabled_ && tty_) std::fprintf(stderr, "\n");
 }
 
+ScheduleTable schedule_table(const std::string& schedule, const std::string& hw_kernels) {
+  ScheduleTable t(parse_schedule(schedule));
+  std::stringstream ss(hw_kernels);
+  for (std::string name; std::getline(ss, name, ',');) {
+    if (name.empty()) continue;
+    const Kernel k = parse_kernel(name);
+    if (!has_hw_design(k)) throw UsageError("--hw " + name + ": it runs on the CPU in every schedule (no hw design)");
+    t[k] = Schedule::hw;
+  }
+  return t;
+}
+
 }  // namespace hf::cli

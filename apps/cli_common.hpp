@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include "hlsfusion/kernels.hpp"
+
 namespace hf::cli {
 
 /// Usage error: exit status 2.
@@ -18,6 +20,10 @@ std::vector<float> parse_numbers(const std::string& text, size_t n, const std::s
 /// Frames to process: all when `requested` is 0 (not given), else min(requested, available);
 /// throws UsageError for a negative or zero --frames.
 size_t frames_to_process(long long requested, bool given, size_t available);
+
+/// The schedule table of `--schedule S [--hw k1,k2]`: every kernel on S, then the listed kernels
+/// on hw. Throws std::invalid_argument for unknown names, UsageError for a kernel without a hw design.
+hf::ScheduleTable schedule_table(const std::string& schedule, const std::string& hw_kernels);
 
 /// Writes `j` pretty-printed to `path`; throws InputError naming it.
 void write_json(const std::string& path, const nlohmann::json& j);

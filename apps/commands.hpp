@@ -25,6 +25,7 @@ struct RunOptions {
   int ratio = 0, volume_resolution = 0, tracking_rate = 0, integration_rate = 0;
   float volume_size = 0, mu = 0;
   std::string init_pose, schedule = "fast", config_file;
+  std::string hw;  ///< kernels to run in hw on top of `schedule` ("bilateral_filter,track")
   bool quiet = false;
   bool no_renders = false;
 };
@@ -63,5 +64,16 @@ struct TableOptions {
 };
 void add_table_command(CLI::App& app, TableOptions& o);
 int table_command(const TableOptions& o);
+
+struct KernelsOptions {
+  SourceOptions source;
+  bool accuracy = false, end_to_end = false;
+  long long frames = 0;      ///< pipeline frames (accuracy default 120, end-to-end default 200)
+  int samples = 4;           ///< accuracy: frames compared kernel by kernel
+  std::string kernels;       ///< end-to-end: comma-separated subset (default: all nine and `all`)
+  std::string json, markdown;
+};
+void add_kernels_command(CLI::App& app, KernelsOptions& o);
+int kernels_command(const KernelsOptions& o, const CLI::App& sub);
 
 }  // namespace hf::cli

@@ -49,6 +49,11 @@ int main(int argc, char** argv) {
   CLI::App* table_cmd = app.add_subcommand("table", "Markdown table of several runs' summary.json (for README / docs)");
   add_table_command(*table_cmd, tab);
 
+  KernelsOptions kern;
+  CLI::App* kernels_cmd =
+      app.add_subcommand("kernels", "hw (HLS C-simulation) kernels against ref: --accuracy per kernel, --end-to-end in the SLAM loop");
+  add_kernels_command(*kernels_cmd, kern);
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -65,6 +70,7 @@ int main(int argc, char** argv) {
     if (*synth_cmd) return synth_command(syn);
     if (*table_cmd) return table_command(tab);
     if (*bench_cmd) return bench_command(bench);
+    if (*kernels_cmd) return kernels_command(kern, *kernels_cmd);
   } catch (const UsageError& e) {
     std::fprintf(stderr, "hlsfusion: %s\n", e.what());
     return 2;

@@ -26,6 +26,8 @@ void add_run_command(CLI::App& app, RunOptions& o) {
   app.add_option("--integration-rate", o.integration_rate, "Integrate every Nth frame (default 2)");
   app.add_option("--mu", o.mu, "TSDF truncation distance in metres (default 0.1)");
   app.add_option("--schedule", o.schedule, "Kernel schedule for every kernel: ref, fast or hw")->capture_default_str();
+  app.add_option("--hw", o.hw,
+                 "Comma-separated kernels to run as C-simulated HLS on top of --schedule (e.g. bilateral_filter,track)");
   app.add_option("--config", o.config_file, "JSON config file (keys as in summary.json's config); flags override it");
   app.add_flag("--quiet", o.quiet, "No progress line");
   app.add_flag("--no-renders", o.no_renders, "Skip mesh.ply and the PNG pictures");
@@ -72,7 +74,7 @@ int run_command(const RunOptions& o, const CLI::App& sub) {
   const io::DatasetInfo& info = data->info();
   bool init_pose_given = false;
   Config cfg = build_config(o, sub, info, init_pose_given);
-  const Schedule schedule = parse_schedule(o.schedule);
+  const ScheduleTable schedules = schedule_table(o.schedule, o.hw);
   const size_t n = frames_to_process(o.frames, sub.count("--frames") > 0, data->size());
   if (n == 0) throw InputError(info.path + ": the dataset has no frames");
   make_directory(o.out);
@@ -84,12 +86,13 @@ int run_command(const RunOptions& o, const CLI::App& sub) {
     else std::fprintf(stderr, "warning: --init-pose auto: frame 0 has no depth, keeping %.2f,%.2f,%.2f\n",
                       cfg.init_pose.x(), cfg.init_pose.y(), cfg.init_pose.z());
   }
-  Pipeline pipeline(cfg, ScheduleTable(schedule));
+  Pipeline pipeline(cfg, schedules);
 
   if (!o.quiet)
-    std::fprintf(stderr, "hlsfusion run: %s (%s), %zu of %zu frames, %dx%d -> %dx%d, volume %d^3 over %.2f m, schedule %s\n",
+    std::fprintf(stderr, "hlsfusion run: %s (%s), %zu of %zu frames, %dx%d -> %dx%d, volume %d^3 over %.2f m, schedule %s%s%s\n",
                  info.path.c_str(), info.kind.c_str(), n, data->size(), cfg.input_width, cfg.input_height,
-                 cfg.compute_width(), cfg.compute_height(), cfg.volume_resolution, cfg.volume_size_m, o.schedule.c_str());
+                 cfg.compute_width(), cfg.compute_height(), cfg.volume_resolution, cfg.volume_size_m, o.schedule.c_str(),
+                 o.hw.empty() ? "" : ", hw: ", o.hw.c_str());
 
   RunStats stats;
   Progress progress(n, !o.quiet);
@@ -104,7 +107,8 @@ int run_command(const RunOptions& o, const CLI::App& sub) {
   }
   progress.finish();
 
-  RunReport report = make_report(pipeline, stats, info, *data, o.schedule, o.no_renders, !o.quiet);
+  RunReport report = make_report(pipeline, stats, info, *data, o.hw.empty() ? o.schedule : o.schedule + " + hw " + o.hw,
+                                o.no_renders, !o.quiet);
   write_run_outputs(o.out, report, pipeline, stats, info, o.no_renders);
   print_run_summary(stdout, o.out, report);
   return 0;

@@ -25,6 +25,19 @@ hf_add_test_folder(core unit hf_core)
 hf_add_test_folder(kernels unit hf_kernels hf_io)
 # hw: the HLS kernels' C-simulation testbenches against ref; hw_csim: our ap_fixed / hls::stream
 hf_add_test_folder(hw csim hf_kernels hf_io hf_eval)
+# hw_csim: our C-simulation ap_int / ap_fixed / hls::stream (src/hw/csim), unit tests plus a
+# bit-for-bit differential test against SystemC's sc_fixed / sc_int (Debian libsystemc-dev).
+# Only with our headers: against Xilinx's there is nothing of ours to test.
+if(NOT HF_VITIS_INCLUDE)
+  find_path(HF_SYSTEMC_INCLUDE_DIR systemc PATH_SUFFIXES include)
+  find_library(HF_SYSTEMC_LIBRARY systemc)
+  if(NOT HF_SYSTEMC_INCLUDE_DIR OR NOT HF_SYSTEMC_LIBRARY)
+    message(FATAL_ERROR "SystemC not found: the hw_csim differential test needs it "
+                        "(Debian/Ubuntu: apt-get install libsystemc-dev, or scripts/install_deps.sh)")
+  endif()
+  hf_add_test_folder(hw_csim csim hf_hw_csim ${HF_SYSTEMC_LIBRARY})
+  target_include_directories(test_hw_csim SYSTEM PRIVATE ${HF_SYSTEMC_INCLUDE_DIR})
+endif()
 hf_add_test_folder(io unit hf_io hf_eval)
 hf_add_test_folder(eval unit hf_eval hf_io)
 hf_add_test_folder(pipeline e2e hf_pipeline hf_io hf_eval)
@@ -32,3 +45,21 @@ hf_add_test_folder(apps unit hf_io hf_eval)
 if(TARGET test_apps)
   add_dependencies(test_apps hlsfusion)
 endif()
+
+# The Vitis testbenches of hls/<kernel>/ (what run_hls.tcl's csim_design runs), built here against
+# our C-simulation library and run as csim tests: they must pass before anyone takes them to Vitis.
+file(GLOB HF_HLS_TBS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/hls/*/*_tb.cpp)
+foreach(tb ${HF_HLS_TBS})
+  get_filename_component(name ${tb} NAME_WE)
+  get_filename_component(dir ${tb} DIRECTORY)
+  get_filename_component(kernel ${dir} NAME)
+  add_executable(hls_${name} ${tb} ${PROJECT_SOURCE_DIR}/src/hw/top/${kernel}_top.cpp)
+  target_include_directories(hls_${name} PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/include)
+  target_link_libraries(hls_${name} PRIVATE hf_hw_csim)
+  add_test(NAME hls_${name} COMMAND hls_${name} WORKING_DIRECTORY ${dir})
+  set_tests_properties(hls_${name} PROPERTIES LABELS csim)
+endforeach()
+# Without Vitis the hls target must say it skipped, not fail.
+add_test(NAME hls_target_skips_without_vitis
+         COMMAND env PATH=/usr/bin:/bin ${PROJECT_SOURCE_DIR}/scripts/run_hls.sh)
+set_tests_properties(hls_target_skips_without_vitis PROPERTIES LABELS unit PASS_REGULAR_EXPRESSION "SKIPPED")

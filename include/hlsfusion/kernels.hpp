@@ -1,8 +1,9 @@
 #pragma once
 // Kernel dispatch: one free function per kernel, output first, one Params struct per kernel,
-// and the schedule that runs it (ref: the oracle; fast: multi-threaded CPU; hw: HLS C-simulation,
-// not built yet). Asking for a schedule a kernel lacks throws std::invalid_argument naming the
-// kernel and the schedule.
+// and the schedule that runs it (ref: the oracle; fast: multi-threaded CPU; hw: the HLS design,
+// C-simulated). update_pose and check_pose have no hw design (the thesis's system runs them on
+// the ARM): Schedule::hw runs their ref. Asking for a schedule a kernel lacks throws
+// std::invalid_argument naming the kernel and the schedule.
 #include <array>
 #include <string>
 
@@ -34,11 +35,18 @@ Schedule parse_schedule(const std::string& s);
 /// Parses a thesis kernel name ("bilateral_filter"); throws std::invalid_argument otherwise.
 Kernel parse_kernel(const std::string& s);
 
+/// Whether the kernel has an HLS design (all but update_pose and check_pose).
+constexpr bool has_hw_design(Kernel k) { return k != Kernel::update_pose && k != Kernel::check_pose; }
+
 /// Which schedule runs each kernel; the pipeline holds one so kernels can be swapped one at a time.
 struct ScheduleTable {
   std::array<Schedule, kKernelCount> of{};
   ScheduleTable() { of.fill(Schedule::ref); }
-  explicit ScheduleTable(Schedule all) { of.fill(all); }
+  /// Every kernel on `all`; for hw, the two CPU-only kernels stay on ref (see has_hw_design).
+  explicit ScheduleTable(Schedule all) {
+    for (int k = 0; k < kKernelCount; ++k)
+      of[k] = all == Schedule::hw && !has_hw_design(static_cast<Kernel>(k)) ? Schedule::ref : all;
+  }
   Schedule operator[](Kernel k) const { return of[static_cast<int>(k)]; }
   Schedule& operator[](Kernel k) { return of[static_cast<int>(k)]; }
 };

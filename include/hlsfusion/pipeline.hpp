@@ -50,6 +50,12 @@ class Pipeline {
                     int width, int height, float near_m, float far_m) const;
   /// The latest filtered depth at compute size (metres).
   const Image<float>& filtered_depth() const { return depth_pyramid_[0]; }
+  /// The model maps the next frame is tracked against (world-frame raycast from model_pose());
+  /// valid once has_model() (from frame 3 on, as SLAMBench).
+  const Image<Vec3f>& model_vertex() const { return ref_vertex_; }
+  const Image<Vec3f>& model_normal() const { return ref_normal_; }
+  const Pose& model_pose() const { return raycast_pose_; }
+  bool has_model() const { return have_raycast_; }
 
   /// Camera-to-volume pose for SLAMBench's init_pose fractions.
   static Pose pose_from_fractions(const Eigen::Vector3f& fractions, float volume_size_m);

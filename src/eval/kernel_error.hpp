@@ -49,12 +49,20 @@ KernelError compare_vertex(const Image<Vec3f>& ref, const Image<Vec3f>& test);
 /// Normal maps (vertex2normal; raycast's normal output): valid = valid_normal().
 KernelError compare_normal(const Image<Vec3f>& ref, const Image<Vec3f>& test);
 /// track: valid = result == 1; elements are the error and the six Jacobian entries of inliers;
-/// a pixel whose result code differs is a validity mismatch.
+/// a pixel whose result code differs is a validity mismatch. Reference entries below 1e-6 in
+/// magnitude are float rounding of metre-scale coordinates, not data (a noise-free plane's e):
+/// they add to max_abs_error only, as an exact 0 does.
 KernelError compare_track(const Image<TrackData>& ref, const Image<TrackData>& test);
 /// reduce: the 32 sums, each an element.
 KernelError compare_reduce(const ReduceSums& ref, const ReduceSums& test);
 /// integrate: the voxels' tsdf over voxels with weight > 0 in ref; weight differences are
 /// validity mismatches.
 KernelError compare_volume(const Volume& ref, const Volume& test);
+
+/// integrate, one call: the voxels ref's call changed (`before` -> `ref`), compared as
+/// compare_volume compares voxels; a voxel only one schedule changed, or whose weights differ, is a
+/// validity mismatch. Unlike compare_volume over the whole volume, voxels neither call touched do
+/// not dilute the mean. Defined in kernel_compare_update.cpp.
+KernelError compare_volume_update(const Volume& before, const Volume& ref, const Volume& test);
 
 }  // namespace hf::eval

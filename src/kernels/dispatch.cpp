@@ -3,6 +3,7 @@
 #include <string>
 
 #include "kernels/fast.hpp"
+#include "kernels/hw.hpp"
 #include "kernels/ref.hpp"
 
 namespace hf {
@@ -50,6 +51,7 @@ void mm2m_sample(Image<float>& out, const Image<uint16_t>& in, const Mm2mParams&
   switch (s) {
     case Schedule::ref: ref::mm2m_sample(out, in, p); return;
     case Schedule::fast: fast::mm2m_sample(out, in, p); return;
+    case Schedule::hw: hw::mm2m_sample(out, in, p); return;
     default: unavailable(Kernel::mm2m_sample, s);
   }
 }
@@ -58,6 +60,7 @@ void bilateral_filter(Image<float>& out, const Image<float>& in, const Bilateral
   switch (s) {
     case Schedule::ref: ref::bilateral_filter(out, in, p); return;
     case Schedule::fast: fast::bilateral_filter(out, in, p); return;
+    case Schedule::hw: hw::bilateral_filter(out, in, p); return;
     default: unavailable(Kernel::bilateral_filter, s);
   }
 }
@@ -66,6 +69,7 @@ void half_sample(Image<float>& out, const Image<float>& in, const HalfSamplePara
   switch (s) {
     case Schedule::ref: ref::half_sample(out, in, p); return;
     case Schedule::fast: fast::half_sample(out, in, p); return;
+    case Schedule::hw: hw::half_sample(out, in, p); return;
     default: unavailable(Kernel::half_sample, s);
   }
 }
@@ -74,6 +78,7 @@ void depth2vertex(Image<Vec3f>& out, const Image<float>& depth, const Intrinsics
   switch (s) {
     case Schedule::ref: ref::depth2vertex(out, depth, K); return;
     case Schedule::fast: fast::depth2vertex(out, depth, K); return;
+    case Schedule::hw: hw::depth2vertex(out, depth, K); return;
     default: unavailable(Kernel::depth2vertex, s);
   }
 }
@@ -82,6 +87,7 @@ void vertex2normal(Image<Vec3f>& out, const Image<Vec3f>& vertex, Schedule s) {
   switch (s) {
     case Schedule::ref: ref::vertex2normal(out, vertex); return;
     case Schedule::fast: fast::vertex2normal(out, vertex); return;
+    case Schedule::hw: hw::vertex2normal(out, vertex); return;
     default: unavailable(Kernel::vertex2normal, s);
   }
 }
@@ -92,6 +98,7 @@ void track(Image<TrackData>& out, const Image<Vec3f>& vertex, const Image<Vec3f>
   switch (s) {
     case Schedule::ref: ref::track(out, vertex, normal, ref_vertex, ref_normal, pose, ref_pose, ref_K, p); return;
     case Schedule::fast: fast::track(out, vertex, normal, ref_vertex, ref_normal, pose, ref_pose, ref_K, p); return;
+    case Schedule::hw: hw::track(out, vertex, normal, ref_vertex, ref_normal, pose, ref_pose, ref_K, p); return;
     default: unavailable(Kernel::track, s);
   }
 }
@@ -100,6 +107,7 @@ void reduce(ReduceSums& out, const Image<TrackData>& track, Schedule s) {
   switch (s) {
     case Schedule::ref: ref::reduce(out, track); return;
     case Schedule::fast: fast::reduce(out, track); return;
+    case Schedule::hw: hw::reduce(out, track); return;
     default: unavailable(Kernel::reduce, s);
   }
 }
@@ -108,6 +116,7 @@ bool update_pose(Pose& pose, const ReduceSums& sums, const UpdatePoseParams& p, 
   switch (s) {
     case Schedule::ref: return ref::update_pose(pose, sums, p);
     case Schedule::fast: return fast::update_pose(pose, sums, p);
+    case Schedule::hw: return ref::update_pose(pose, sums, p);  // CPU in the thesis's system too
     default: unavailable(Kernel::update_pose, s);
   }
 }
@@ -117,6 +126,7 @@ bool check_pose(Pose& pose, const Pose& old_pose, const ReduceSums& sums, int wi
   switch (s) {
     case Schedule::ref: return ref::check_pose(pose, old_pose, sums, width, height, p);
     case Schedule::fast: return fast::check_pose(pose, old_pose, sums, width, height, p);
+    case Schedule::hw: return ref::check_pose(pose, old_pose, sums, width, height, p);  // CPU, as update_pose
     default: unavailable(Kernel::check_pose, s);
   }
 }
@@ -126,6 +136,7 @@ void integrate(Volume& vol, const Image<float>& depth, const Intrinsics& K, cons
   switch (s) {
     case Schedule::ref: ref::integrate(vol, depth, K, pose, p); return;
     case Schedule::fast: fast::integrate(vol, depth, K, pose, p); return;
+    case Schedule::hw: hw::integrate(vol, depth, K, pose, p); return;
     default: unavailable(Kernel::integrate, s);
   }
 }
@@ -135,6 +146,7 @@ void raycast(Image<Vec3f>& vertex, Image<Vec3f>& normal, int width, int height, 
   switch (s) {
     case Schedule::ref: ref::raycast(vertex, normal, width, height, vol, K, pose, p); return;
     case Schedule::fast: fast::raycast(vertex, normal, width, height, vol, K, pose, p); return;
+    case Schedule::hw: hw::raycast(vertex, normal, width, height, vol, K, pose, p); return;
     default: unavailable(Kernel::raycast, s);
   }
 }
@@ -148,6 +160,10 @@ void track_reduce(ReduceSums& out, Image<TrackData>& scratch, const Image<Vec3f>
       ref::reduce(out, scratch);
       return;
     case Schedule::fast: return fast::track_reduce(out, vertex, normal, ref_vertex, ref_normal, pose, ref_pose, ref_K, p);
+    case Schedule::hw:  // two accelerators in sequence, the per-pixel results in DRAM between them
+      hw::track(scratch, vertex, normal, ref_vertex, ref_normal, pose, ref_pose, ref_K, p);
+      hw::reduce(out, scratch);
+      return;
     default: unavailable(Kernel::track, s);
   }
 }

@@ -5,10 +5,17 @@
 namespace hf {
 
 /// v = d K^-1 (x, y, 1) = (d (x - cx) / fx, d (y - cy) / fy, d); d = 0 -> v = 0.
-/// inv_fx = 1 / fx, inv_fy = 1 / fy.
-template <class T>
-inline Vec3<T> depth2vertex_pixel(T d, T x, T y, T inv_fx, T inv_fy, T cx, T cy) {
-  if (d > T(0)) return {d * ((x - cx) * inv_fx), d * ((y - cy) * inv_fy), d};
+/// inv_fx = 1 / fx, inv_fy = 1 / fy. T is the depth / pixel / vertex scalar; fixed-point callers
+/// give the reciprocals (K) and the ray's x and y, (x - cx) / fx (R), their own precision
+/// (hw_types.hpp kinv_t, ray_t). In float all three are float and the ray is rounded to float
+/// exactly as in the single expression d * ((x - cx) * inv_fx).
+template <class T, class R = T, class K = T>
+inline Vec3<T> depth2vertex_pixel(T d, T x, T y, K inv_fx, K inv_fy, T cx, T cy) {
+  if (d > T(0)) {
+    const R rx = (x - cx) * inv_fx;
+    const R ry = (y - cy) * inv_fy;
+    return {T(d * rx), T(d * ry), d};
+  }
   return {T(0), T(0), T(0)};
 }
 

@@ -3,14 +3,15 @@
 
 namespace hf {
 
-/// Mean of the 2x2 block's pixels within 3 e_delta of its top-left pixel win[0][0] (which always
-/// counts), so depth edges are not blurred into phantom surfaces.
+/// Sum and count of the 2x2 block's pixels within 3 e_delta of its top-left pixel win[0][0]
+/// (which always counts, so count is 1 .. 4). Split from half_sample_pixel so the hw schedule can
+/// replace the division by a shift or a multiply (thesis section 4.1.3, "manual division").
 template <class T>
-inline T half_sample_pixel(const T (&win)[2][2], T e_delta_m) {
+inline void half_sample_sum(const T (&win)[2][2], T e_delta_m, T& sum, int& count) {
   const T centre = win[0][0];
   const T limit = T(3) * e_delta_m;
-  T sum = 0;
-  int count = 0;
+  sum = 0;
+  count = 0;
   for (int j = 0; j < 2; ++j) {
     for (int i = 0; i < 2; ++i) {
       const T d = win[j][i] - centre;
@@ -20,6 +21,15 @@ inline T half_sample_pixel(const T (&win)[2][2], T e_delta_m) {
       }
     }
   }
+}
+
+/// Mean of the 2x2 block's pixels within 3 e_delta of its top-left pixel win[0][0] (which always
+/// counts), so depth edges are not blurred into phantom surfaces.
+template <class T>
+inline T half_sample_pixel(const T (&win)[2][2], T e_delta_m) {
+  T sum;
+  int count;
+  half_sample_sum(win, e_delta_m, sum, count);
   return sum / T(count);
 }
 

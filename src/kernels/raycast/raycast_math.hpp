@@ -1,28 +1,14 @@
 #pragma once
 // Surface prediction by ray marching the TSDF (Parker 1998; Newcombe 2011 sec. 3.4; SLAMBench
-// raycastKernel, SPEC raycast). Templated on a voxel fetch so any storage layout works.
+// raycastKernel, SPEC raycast). Templated on a voxel fetch so any storage layout works. The
+// pieces the hw schedule shares (trilinear, ray_direction, ray_box) are in raycast_core.hpp.
 #include <algorithm>
 #include <cmath>
 
 #include "hlsfusion/vec.hpp"
-
-// The march calls the interpolation ~60 times per ray; GCC's heuristics leave it out of line.
-#if defined(__GNUC__) && !defined(__SYNTHESIS__)
-#define HF_ALWAYS_INLINE inline __attribute__((always_inline))
-#else
-#define HF_ALWAYS_INLINE inline
-#endif
+#include "kernels/raycast/raycast_core.hpp"
 
 namespace hf {
-
-/// Trilinear interpolation of c[z][y][x] at fractional offsets (fx, fy, fz) in [0, 1).
-template <class T>
-HF_ALWAYS_INLINE T trilinear(const T (&c)[2][2][2], T fx, T fy, T fz) {
-  const T x00 = c[0][0][0] + (c[0][0][1] - c[0][0][0]) * fx, x01 = c[0][1][0] + (c[0][1][1] - c[0][1][0]) * fx;
-  const T x10 = c[1][0][0] + (c[1][0][1] - c[1][0][0]) * fx, x11 = c[1][1][0] + (c[1][1][1] - c[1][1][0]) * fx;
-  const T y0 = x00 + (x01 - x00) * fy, y1 = x10 + (x11 - x10) * fy;
-  return y0 + (y1 - y0) * fz;
-}
 
 /// tsdf at a point p (volume metres): voxel centres sit at (i + 0.5) * voxel size, indices clamped
 /// to the volume (SLAMBench Volume::interp). fetch(x, y, z) returns the float tsdf of a voxel.
@@ -46,12 +32,6 @@ inline Vec3f volume_gradient(const Fetch& fetch, int n, float inv_voxel, float v
   return {at(voxel, 0, 0) - at(-voxel, 0, 0), at(0, voxel, 0) - at(0, -voxel, 0), at(0, 0, voxel) - at(0, 0, -voxel)};
 }
 
-/// World-frame direction of the ray through pixel (x, y): R K^-1 (x, y, 1). Its camera-z is 1, so
-/// the ray parameter is depth along the optical axis (SLAMBench).
-inline Vec3f ray_direction(const Rigid<float>& T, float x, float y, float fx, float fy, float cx, float cy) {
-  return rotate(T, Vec3f{(x - cx) / fx, (y - cy) / fy, 1.0f});
-}
-
 /// The surface sample of a hit at ray parameter t: vertex = origin + t dir and normal =
 /// normalize(gradient), left as given (invalid) when the gradient vanishes.
 template <class Fetch>
@@ -61,27 +41,6 @@ inline void raycast_surface(const Fetch& fetch, int n, float inv_voxel, float vo
   const Vec3f g = volume_gradient(fetch, n, inv_voxel, voxel, vertex);
   const float len2 = dot(g, g);
   if (len2 > 0) normal = g * (1.0f / std::sqrt(len2));
-}
-
-/// Ray parameter interval [t_near, t_far] of origin + t dir inside the box [0, size]^3, clipped
-/// to [near, far] (slab method). Returns false when empty.
-inline bool ray_box(const Vec3f& origin, const Vec3f& dir, float size, float near, float far, float& t_near,
-                    float& t_far) {
-  const float o[3] = {origin.x, origin.y, origin.z}, d[3] = {dir.x, dir.y, dir.z};
-  t_near = near;
-  t_far = far;
-  for (int a = 0; a < 3; ++a) {
-    if (d[a] == 0.0f) {
-      if (o[a] < 0 || o[a] > size) return false;
-      continue;
-    }
-    const float inv = 1.0f / d[a];
-    float t0 = -o[a] * inv, t1 = (size - o[a]) * inv;
-    if (t0 > t1) std::swap(t0, t1);
-    t_near = std::max(t_near, t0);
-    t_far = std::min(t_far, t1);
-  }
-  return t_near < t_far;
 }
 
 /// Marches origin + t dir from t_near: large steps while tsdf >= 0.8 (far from any surface),

@@ -5,9 +5,11 @@ namespace hf {
 
 /// The 28 terms one inlier adds to the normal equations J^T J xi = J^T e (SLAMBench reduceKernel):
 /// s[0] += e^2, s[1..6] += e J, s[7..27] += the upper triangle of J^T J row by row. Acc needs only
-/// + and *, so it may also be a SIMD type holding several pixels' terms, one per lane.
-template <class Acc>
-inline void reduce_products(Acc (&s)[32], const Acc& e, const Acc (&j)[6]) {
+/// + and *, so it may also be a SIMD type holding several pixels' terms, one per lane. The inputs
+/// may have a narrower type In than the sums (fixed point: exact narrow products added into wide
+/// accumulators); by default they are Acc.
+template <class Acc, class In = Acc>
+inline void reduce_products(Acc (&s)[32], const In& e, const In (&j)[6]) {
   // Fully unrolled (-O2 would keep the loops and the sums in memory): the 28 terms are independent.
   s[0] += e * e;
 #pragma GCC unroll 6

@@ -1,0 +1,105 @@
+// Host driver of the hw integrate: copies the depth map into the buffer integrate_top reads and
+// hands it the volume in place (the voxels are the DRAM the design updates). The volume is split
+// into slabs of z, run as separate top calls on several threads, as several compute units would:
+// every voxel's update depends on that voxel alone, so the result is the same for any split.
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <cstddef>
+#include <exception>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "hw/top/integrate_top.hpp"
+#include "kernels/hw.hpp"
+#include "kernels/hw_driver_util.hpp"
+
+namespace hf::hw {
+
+namespace {
+
+static_assert(sizeof(VoxelWord) == sizeof(Voxel) && offsetof(VoxelWord, tsdf) == offsetof(Voxel, tsdf) &&
+                  offsetof(VoxelWord, weight) == offsetof(Voxel, weight),
+              "VoxelWord must mirror Voxel");
+
+constexpr int kSlabs = 16;  // work items (compute-unit calls) per integrate
+
+void to_array(float (&m)[12], const Rigid<float>& r) {
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) m[4 * i + j] = r.r[i][j];
+    m[4 * i + 3] = r.t[i];
+  }
+}
+
+}  // namespace
+
+void integrate(Volume& vol, const Image<float>& depth, const Intrinsics& K, const Pose& pose,
+               const IntegrateParams& p) {
+  const long long n3 = static_cast<long long>(vol.resolution) * vol.resolution * vol.resolution;
+  if (vol.resolution <= 0 || vol.voxels.size() != static_cast<size_t>(n3))
+    throw InputError("hw integrate: volume of resolution " + std::to_string(vol.resolution) + " holds " +
+                     std::to_string(vol.voxels.size()) + " voxels (needs resolution^3 > 0)");
+  if (depth.width < 0 || depth.height < 0 ||
+      depth.data.size() != static_cast<size_t>(depth.width) * static_cast<size_t>(depth.height))
+    throw InputError("hw integrate: depth image " + std::to_string(depth.width) + "x" +
+                     std::to_string(depth.height) + " holds " + std::to_string(depth.data.size()) + " pixels");
+  check_max("integrate", "width", depth.width, kIntegrateMaxCols);
+  check_max("integrate", "height", depth.height, kIntegrateMaxRows);
+  check_max("integrate", "volume resolution", vol.resolution, kIntegrateMaxResolution);
+  ++counters().calls[static_cast<int>(Kernel::integrate)];
+  if (depth.empty()) return;
+
+  // A NaN pixel never updates a voxel in ref (every comparison with it fails): send 0, which
+  // the design skips the same way.
+  static std::vector<float> buf;
+  buf.resize(depth.data.size());
+  for (size_t i = 0; i < buf.size(); ++i) buf[i] = std::isnan(depth.data[i]) ? 0.0f : depth.data[i];
+
+  IntegrateHwParams hp{};
+  hp.rows = depth.height;
+  hp.cols = depth.width;
+  hp.n = vol.resolution;
+  hp.voxel_size_m = vol.voxel_size_m();
+  to_array(hp.world_to_cam, to_rigid(Pose(pose.inverse())));  // as ref computes it
+  to_array(hp.cam_to_world, to_rigid(pose));
+  hp.fx = K.fx;
+  hp.fy = K.fy;
+  hp.cx = K.cx;
+  hp.cy = K.cy;
+  hp.mu_m = p.mu_m;
+  hp.max_weight = p.max_weight;
+
+  VoxelWord* voxels = reinterpret_cast<VoxelWord*>(vol.voxels.data());
+  const int n = vol.resolution, slabs = std::min(kSlabs, n);
+  std::atomic<int> next{0};
+  std::atomic<unsigned long long> visited{0};
+  std::vector<std::exception_ptr> errors(kSlabs);
+  auto worker = [&] {
+    for (int s = next++; s < slabs; s = next++) {
+      IntegrateHwParams sp = hp;
+      sp.z_begin = s * n / slabs;
+      sp.z_end = (s + 1) * n / slabs;
+      unsigned v = 0;
+      try {
+        integrate_top(buf.data(), voxels, sp, &v);
+      } catch (...) {  // e.g. a stream read while empty: rethrown on the calling thread
+        errors[s] = std::current_exception();
+      }
+      visited += v;
+    }
+  };
+  StreamHygiene h("integrate");
+  const int threads = static_cast<int>(std::clamp(std::thread::hardware_concurrency(), 1u, 8u));
+  std::vector<std::thread> pool;
+  for (int t = 1; t < threads; ++t) pool.emplace_back(worker);
+  worker();
+  for (std::thread& t : pool) t.join();
+  for (const std::exception_ptr& e : errors)
+    if (e) std::rethrow_exception(e);
+  h.check();
+  vol.invalidate_occupancy();
+  counters().integrate_voxels += visited;
+}
+
+}  // namespace hf::hw

@@ -1,0 +1,32 @@
+// Host driver of the hw reduce: copies the track image into the buffer reduce_top reads, runs the
+// C-simulated top and converts its 32 fixed-point sums to doubles.
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include "hw/top/reduce_top.hpp"
+#include "kernels/hw.hpp"
+#include "kernels/hw_driver_util.hpp"
+
+namespace hf::hw {
+
+static_assert(sizeof(TrackWord) == sizeof(TrackData), "TrackWord must mirror TrackData");
+
+void reduce(ReduceSums& out, const Image<TrackData>& track) {
+  if (track.width < 0 || track.height < 0 ||
+      track.size() != static_cast<size_t>(track.width) * static_cast<size_t>(track.height))
+    throw InputError("hw reduce: track image is " + std::to_string(track.width) + "x" +
+                     std::to_string(track.height) + " but holds " + std::to_string(track.size()) + " elements");
+  check_max("reduce", "pixels", static_cast<int>(track.size()), kReduceMaxPixels);
+  static std::vector<TrackWord> in;
+  in.resize(track.size());
+  if (!in.empty()) std::memcpy(static_cast<void*>(in.data()), track.data.data(), in.size() * sizeof(TrackWord));
+  reduce_acc_t sums[32];
+  StreamHygiene h("reduce");
+  reduce_top(in.data(), sums, static_cast<int>(in.size()));
+  h.check();
+  for (int k = 0; k < 32; ++k) out.v[k] = sums[k].to_double();
+  ++counters().calls[static_cast<int>(Kernel::reduce)];
+}
+
+}  // namespace hf::hw

@@ -1,0 +1,37 @@
+// Host driver of the hw vertex2normal: packs the vertex map into 128-bit point words, runs the
+// C-simulated top and unpacks the normals.
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "hw/top/vertex2normal_top.hpp"
+#include "kernels/hw.hpp"
+#include "kernels/hw_driver_util.hpp"
+#include "kernels/vertex2normal/vertex2normal_hw.hpp"
+
+namespace hf::hw {
+
+static_assert(kHwInvalidNormal == kInvalidNormal, "the hw vertex2normal's invalid normal must be kernels.hpp's");
+
+void vertex2normal(Image<Vec3f>& out, const Image<Vec3f>& vertex) {
+  check_max("vertex2normal", "width", vertex.width, kVertex2NormalMaxCols);
+  check_max("vertex2normal", "height", vertex.height, kVertex2NormalMaxRows);
+  if (vertex.size() != static_cast<size_t>(vertex.width) * static_cast<size_t>(vertex.height))
+    throw std::invalid_argument("hw vertex2normal: vertex map is " + std::to_string(vertex.width) + "x" +
+                                std::to_string(vertex.height) + " but holds " + std::to_string(vertex.size()) +
+                                " points");
+  out.resize(vertex.width, vertex.height);
+  if (out.empty()) return;
+
+  static thread_local std::vector<ap_uint<128> > ibuf, obuf;
+  ibuf.resize(vertex.size());
+  obuf.resize(vertex.size());
+  for (size_t i = 0; i < ibuf.size(); ++i) ibuf[i] = pack_point(vertex.data[i]);
+  StreamHygiene h("vertex2normal");
+  vertex2normal_top(ibuf.data(), obuf.data(), vertex.height, vertex.width);
+  h.check();
+  for (size_t i = 0; i < obuf.size(); ++i) out.data[i] = unpack_point(obuf[i]);
+  counters().calls[static_cast<int>(Kernel::vertex2normal)]++;
+}
+
+}  // namespace hf::hw

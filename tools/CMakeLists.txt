@@ -1,0 +1,6 @@
+# Developer tools that generate checked-in sources.
+
+# fit_bilateral_exp: fits the bilateral filter's piecewise-linear range weight to real frames and
+# writes src/hw/bilateral_exp_pwl.hpp (see the tool's header comment).
+add_executable(fit_bilateral_exp fit_bilateral_exp.cpp)
+target_link_libraries(fit_bilateral_exp PRIVATE hf_kernels hf_io)
