@@ -5,6 +5,9 @@
 #include <string>
 #include <vector>
 
+#include "hlsfusion/config.hpp"
+#include "io/dataset.hpp"
+
 namespace hf::cli {
 
 struct SourceOptions {
@@ -70,10 +73,13 @@ struct KernelsOptions {
   bool accuracy = false, end_to_end = false;
   long long frames = 0;      ///< pipeline frames (accuracy default 120, end-to-end default 200)
   int samples = 4;           ///< accuracy: frames compared kernel by kernel
+  int ratio = 0, volume_resolution = 0, tracking_rate = 0, integration_rate = 0;  ///< 0: defaults
   std::string kernels;       ///< end-to-end: comma-separated subset (default: all nine and `all`)
   std::string json, markdown;
 };
 void add_kernels_command(CLI::App& app, KernelsOptions& o);
+/// The configuration both `kernels` modes run: defaults, the dataset's size and camera, the flags.
+Config kernels_config(const KernelsOptions& o, const io::DatasetInfo& info);
 int kernels_command(const KernelsOptions& o, const CLI::App& sub);
 
 }  // namespace hf::cli

@@ -68,10 +68,7 @@ nlohmann::json run_kernel_accuracy(const KernelsOptions& o, std::string& markdow
   if (src.dataset.empty()) src.synthetic = true;
   auto data = open_source(src);
   const io::DatasetInfo& info = data->info();
-  Config cfg;
-  apply_dataset(cfg, info);
-  if (info.suggested_init_pose) cfg.init_pose = *info.suggested_init_pose;
-  cfg.validate();
+  const Config cfg = kernels_config(o, info);
   const size_t n = std::min<size_t>(o.frames > 0 ? size_t(o.frames) : 120, data->size());
   if (o.samples < 1) throw UsageError("--samples must be positive");
   const std::vector<size_t> samples = sample_frames(n, o.samples);

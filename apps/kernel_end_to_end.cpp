@@ -52,10 +52,7 @@ nlohmann::json run_kernel_end_to_end(const KernelsOptions& o, std::string& markd
   auto data = open_source(src);
   const io::DatasetInfo& info = data->info();
   if (info.ground_truth.empty()) throw InputError(info.path + ": --end-to-end needs a ground-truth trajectory");
-  Config cfg;
-  apply_dataset(cfg, info);
-  if (info.suggested_init_pose) cfg.init_pose = *info.suggested_init_pose;
-  cfg.validate();
+  const Config cfg = kernels_config(o, info);
   const size_t n = std::min<size_t>(o.frames > 0 ? size_t(o.frames) : 200, data->size());
   if (n < 5) throw UsageError("--end-to-end needs at least 5 frames");
 
@@ -87,8 +84,8 @@ nlohmann::json run_kernel_end_to_end(const KernelsOptions& o, std::string& markd
   nlohmann::json j = nlohmann::json::object();
   std::ostringstream md;
   md << "| hw kernel(s) | ATE rmse [mm] | ref ATE [mm] | ATE change | tracked | ref tracked "
-        "| recon mean abs [mm] | ref recon [mm] | ms/frame | ref ms/frame |\n"
-     << "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+        "| recon mean abs [mm] | ref recon [mm] | ms/frame | ref ms/frame | time vs ref |\n"
+     << "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
   std::printf("%-17s %9s %9s %8s %8s %8s %10s %10s %9s %9s\n", "hw", "ate_mm", "ref_mm", "change", "tracked",
               "ref_trk", "recon_mm", "ref_rec", "ms/frame", "ref_ms");
   for (const std::string& name : names) {
@@ -114,6 +111,7 @@ nlohmann::json run_kernel_end_to_end(const KernelsOptions& o, std::string& markd
     k["ref_recon_completeness"] = get(bs, "recon_completeness");
     k["mean_frame_ms"] = get(s, "mean_frame_ms");
     k["ref_mean_frame_ms"] = get(bs, "mean_frame_ms");
+    k["time_vs_ref"] = get(s, "mean_frame_ms") / get(bs, "mean_frame_ms");
     k["meets_target"] = std::fabs(change) < 10.0 && r.stats.tracked >= base.stats.tracked;
     j[name] = k;
     std::printf("%-17s %9.3f %9.3f %7.2f%% %8zu %8zu %10.3f %10.3f %9.1f %9.1f\n", name.c_str(), 1e3 * ate,
@@ -121,9 +119,10 @@ nlohmann::json run_kernel_end_to_end(const KernelsOptions& o, std::string& markd
                 get(s, "mean_frame_ms"), get(bs, "mean_frame_ms"));
     std::fflush(stdout);
     char row[512];
-    std::snprintf(row, sizeof row, "| %s | %.3f | %.3f | %+.2f %% | %zu | %zu | %.3f | %.3f | %.1f | %.1f |\n",
+    std::snprintf(row, sizeof row, "| %s | %.3f | %.3f | %+.2f %% | %zu | %zu | %.3f | %.3f | %.1f | %.1f | %.2fx |\n",
                   name.c_str(), 1e3 * ate, 1e3 * ref_ate, change, r.stats.tracked, base.stats.tracked, 1e3 * recon,
-                  1e3 * ref_recon, get(s, "mean_frame_ms"), get(bs, "mean_frame_ms"));
+                  1e3 * ref_recon, get(s, "mean_frame_ms"), get(bs, "mean_frame_ms"),
+                  get(s, "mean_frame_ms") / get(bs, "mean_frame_ms"));
     md << row;
   }
   j["_meta"] = {{"dataset", info.path}, {"frames", n}, {"config", cfg}, {"baseline", "every kernel ref"}};

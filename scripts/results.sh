@@ -37,6 +37,19 @@ for cfg in "${bench_cfgs[@]}"; do
   i=$((i + 1))
 done
 
+# The hw schedule (HLS designs, C-simulated): table 4.1 beside ours, and the SLAM loop with each
+# hw kernel swapped in (issue 3).
+HW_ACC_ARGS="--synthetic --frames 880 --samples 8"
+HW_E2E_ARGS="--synthetic --frames 200"
+echo "results: kernels --accuracy $HW_ACC_ARGS" >&2
+# shellcheck disable=SC2086
+"$BIN" kernels --accuracy $HW_ACC_ARGS --json docs/hw_accuracy.json --markdown "$OUT/hw_accuracy.md" \
+  > "$OUT/hw_accuracy.txt" 2>/dev/null
+echo "results: kernels --end-to-end $HW_E2E_ARGS" >&2
+# shellcheck disable=SC2086
+"$BIN" kernels --end-to-end $HW_E2E_ARGS --json docs/hw_end_to_end.json --markdown "$OUT/hw_end_to_end.md" \
+  > "$OUT/hw_end_to_end.txt" 2>/dev/null
+
 mkdir -p docs/images
 for f in render_final render_birdseye trajectory_top; do
   cp "$OUT/synthetic_fast_rate1/$f.png" "docs/images/synthetic_rate1_$f.png"
@@ -69,6 +82,32 @@ done
   cat "$bench_out"
   echo '```'
   echo
+  echo "## hw schedule: the HLS designs, C-simulated (docs/hw.md)"
+  echo
+  echo "Synthesis was not run here: \"hw model\" is our cost model (cycles from each design's trip"
+  echo "counts, II and processing elements at 10 ns, with the C-simulation's counts for the data-dependent"
+  echo "kernels), beside the thesis's HLS estimate for the same work (track and reduce scaled to the ICP"
+  echo "passes run, docs/hw.md). Errors: mean relative error against ref over elements valid in ref, each"
+  echo "kernel given ref's own inputs (errors do not compound), on frames of a fast run over the sequence;"
+  echo "integrate compares the voxels one call updates, raycast the vertex map (normals below the table)."
+  echo "ref CPU / hw C-sim: ms per call on this machine (C-simulation time, not FPGA time)."
+  echo
+  echo "Command: \`build/bin/hlsfusion kernels --accuracy $HW_ACC_ARGS --json docs/hw_accuracy.json\`"
+  echo
+  cat "$OUT/hw_accuracy.md"
+  echo
+  echo '```'
+  grep "raycast normals" "$OUT/hw_accuracy.txt" || true
+  echo '```'
+  echo
+  echo "Inside the SLAM loop: every kernel ref except the one in hw (\"all\": every kernel with a hw design"
+  echo "in hw), same frames, default configuration (320x240, 256^3, rates 2/2); ATE against ground truth,"
+  echo "reconstruction error of the final mesh against the synthetic scene; ms/frame is C-simulation time."
+  echo
+  echo "Command: \`build/bin/hlsfusion kernels --end-to-end $HW_E2E_ARGS --json docs/hw_end_to_end.json\`"
+  echo
+  cat "$OUT/hw_end_to_end.md"
+  echo
   echo "Fast, rate 1 run: the model from the final pose, the floor plan (model seen from above, cut below"
   echo "the highest camera position) and the estimated vs ground-truth path (top view):"
   echo
@@ -84,6 +123,17 @@ table=$(mktemp)
   echo "[docs/RESULTS.md](docs/RESULTS.md)):"
   echo
   "$BIN" table "${runs[@]}"
+  echo
+  echo "The hw schedule (HLS designs C-simulated bit-accurately; synthesis not run here), each kernel"
+  echo "against ref (\`hlsfusion kernels --accuracy $HW_ACC_ARGS\`, thesis table 4.1 beside ours):"
+  echo
+  cut -d'|' -f1-8 "$OUT/hw_accuracy.md" | sed 's/$/|/'
+  echo
+  echo "and inside the SLAM loop, 200 frames (\`hlsfusion kernels --end-to-end $HW_E2E_ARGS\`; \"all\" = every"
+  echo "kernel with a hw design in hw):"
+  echo
+  head -2 "$OUT/hw_end_to_end.md"
+  grep '^| all ' "$OUT/hw_end_to_end.md"
   echo
   echo "![floor plan of the reconstruction](docs/images/synthetic_rate1_render_birdseye.png)"
 } > "$table"

@@ -179,3 +179,87 @@ TEST_F(Cli, InitPoseAutoRuns) {
 }
 
 }  // namespace
+
+// ---- the hw schedule: run --schedule hw / --hw, kernels --accuracy / --end-to-end -------------
+
+nlohmann::json read_json(const std::string& path) {
+  std::ifstream in(path);
+  return nlohmann::json::parse(in, nullptr, false);
+}
+
+TEST_F(Cli, RunHwListPutsThoseKernelsInHw) {
+  const Result r = hlsfusion("run --synthetic --frames 5 --no-renders --hw bilateral_filter,track --out " +
+                             path("o") + small());
+  ASSERT_EQ(r.status, 0) << r.output;
+  const nlohmann::json s = read_json(path("o/summary.json"));
+  EXPECT_EQ(s["schedule"]["bilateral_filter"], "hw");
+  EXPECT_EQ(s["schedule"]["track"], "hw");
+  EXPECT_EQ(s["schedule"]["integrate"], "fast");
+  EXPECT_GT(s["tracked_frames"].get<int>(), 0);
+}
+
+TEST_F(Cli, RunScheduleHwKeepsCpuKernelsOnRef) {
+  const Result r = hlsfusion("run --synthetic --frames 5 --no-renders --schedule hw --out " + path("o") + small());
+  ASSERT_EQ(r.status, 0) << r.output;
+  const nlohmann::json s = read_json(path("o/summary.json"));
+  EXPECT_EQ(s["schedule"]["raycast"], "hw");
+  EXPECT_EQ(s["schedule"]["integrate"], "hw");
+  EXPECT_EQ(s["schedule"]["update_pose"], "ref");
+  EXPECT_EQ(s["schedule"]["check_pose"], "ref");
+  EXPECT_GT(s["tracked_frames"].get<int>(), 0);
+}
+
+TEST_F(Cli, RunHwRejectsUnknownAndCpuOnlyKernels) {
+  Result r = hlsfusion("run --synthetic --frames 2 --hw nosuch --out " + path("o") + small());
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.output.find("unknown kernel 'nosuch'"), std::string::npos) << r.output;
+  r = hlsfusion("run --synthetic --frames 2 --hw update_pose --out " + path("o") + small());
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.output.find("no hw design"), std::string::npos) << r.output;
+}
+
+TEST_F(Cli, KernelsNeedsExactlyOneMode) {
+  EXPECT_EQ(hlsfusion("kernels --synthetic").status, 2);
+  EXPECT_EQ(hlsfusion("kernels --accuracy --end-to-end --synthetic").status, 2);
+}
+
+TEST_F(Cli, KernelsAccuracyWritesTheContractJson) {
+  const Result r = hlsfusion("kernels --accuracy --synthetic --frames 8 --samples 1 --ratio 4 --volume-resolution 64"
+                             " --trajectory " + trajectory() + " --json " + path("acc.json") +
+                             " --markdown " + path("acc.md"));
+  ASSERT_EQ(r.status, 0) << r.output;
+  const nlohmann::json j = read_json(path("acc.json"));
+  for (const char* k : {"mm2m_sample", "bilateral_filter", "half_sample", "depth2vertex", "vertex2normal", "track",
+                        "reduce", "integrate", "raycast"}) {
+    SCOPED_TRACE(k);
+    ASSERT_TRUE(j.contains(k));
+    for (const char* key : {"mean_rel_error_pct", "max_abs_error", "validity_mismatches", "elements",
+                            "thesis_error_pct", "hw_model_ms"})
+      EXPECT_TRUE(j[k].contains(key)) << key;
+    EXPECT_GT(j[k]["elements"].get<double>(), 0);
+  }
+  EXPECT_EQ(j["mm2m_sample"]["mean_rel_error_pct"].get<double>(), 0.0);  // float design: bit-exact
+  EXPECT_LE(j["bilateral_filter"]["mean_rel_error_pct"].get<double>(), 0.03);
+  EXPECT_EQ(j["track"]["thesis_error_pct"].get<double>(), 1.13);
+  EXPECT_TRUE(j["raycast"]["thesis_error_pct"].is_null());  // the thesis did not attempt it
+  std::ifstream md(path("acc.md"));
+  std::string first;
+  std::getline(md, first);
+  EXPECT_NE(first.find("thesis error"), std::string::npos);
+}
+
+TEST_F(Cli, KernelsEndToEndWritesTheContractJson) {
+  const Result r = hlsfusion("kernels --end-to-end --synthetic --frames 8 --kernels bilateral_filter,all --ratio 4"
+                             " --volume-resolution 64 --trajectory " + trajectory() + " --json " + path("e2e.json"));
+  ASSERT_EQ(r.status, 0) << r.output;
+  const nlohmann::json j = read_json(path("e2e.json"));
+  for (const char* k : {"bilateral_filter", "all"}) {
+    SCOPED_TRACE(k);
+    ASSERT_TRUE(j.contains(k));
+    EXPECT_GT(j[k]["ate_rmse_m"].get<double>(), 0);
+    EXPECT_GT(j[k]["ref_ate_rmse_m"].get<double>(), 0);
+    EXPECT_GT(j[k]["tracked_frames"].get<int>(), 0);
+  }
+  EXPECT_FALSE(j.contains("mm2m_sample"));  // only the kernels asked for
+  EXPECT_EQ(hlsfusion("kernels --end-to-end --synthetic --kernels check_pose --frames 8").status, 2);
+}

@@ -46,7 +46,8 @@ TEST_P(BilateralFilter, ConstantImageUnchanged) {
   const Image<float> in(23, 17, 1.734f);
   Image<float> out;
   bilateral_filter(out, in, BilateralParams{}, GetParam());
-  EXPECT_TRUE(images_near(out, in, 1e-6));
+  // hw: depth_t's 2^-10 m step, rounded (<= 4.9e-4 m).
+  EXPECT_TRUE(images_near(out, in, tol(GetParam(), 1e-6, 4.9e-4)));
 }
 
 TEST_P(BilateralFilter, HolesStayZeroAndAreSkippedByNeighbours) {
@@ -94,7 +95,10 @@ TEST_P(BilateralFilter, InteriorMatchesSpecFormula) {
     ASSERT_EQ(out.height, in.height);
     for (int y = p.radius; y < in.height - p.radius; ++y)
       for (int x = p.radius; x < in.width - p.radius; ++x)
-        ASSERT_NEAR(out(x, y), bilateral_reference(in, x, y, p), 1e-5) << "at (" << x << ", " << y << ")";
+        // hw: the piecewise-linear range weight (src/hw/bilateral_exp_pwl.hpp) on this image's
+        // 0.4 m jumps moves a pixel by up to 13 mm (measured); real frames: docs/RESULTS.md.
+        ASSERT_NEAR(out(x, y), bilateral_reference(in, x, y, p), tol(GetParam(), 1e-5, 0.02))
+            << "at (" << x << ", " << y << ")";
   }
 }
 
@@ -111,7 +115,7 @@ TEST_P(BilateralFilter, HandComputedPixel) {
   Image<float> out;
   bilateral_filter(out, in, BilateralParams{}, GetParam());
   const double expected = bilateral_reference(in, 3, 3, BilateralParams{});
-  EXPECT_NEAR(out(3, 3), expected, 1e-6);
+  EXPECT_NEAR(out(3, 3), expected, tol(GetParam(), 1e-6, 1e-3));  // hw: depth_t step + pwl exp
   // The range weight must matter here: the plain Gaussian average differs by > 5 mm.
   BilateralParams flat;
   flat.e_delta_m = 100.0f;
@@ -124,7 +128,7 @@ TEST_P(BilateralFilter, ZeroCentreGivesZero) {
   Image<float> out;
   bilateral_filter(out, in, BilateralParams{}, GetParam());
   EXPECT_EQ(out(4, 4), 0.0f);
-  EXPECT_NEAR(out(3, 4), 1.2f, 1e-6);
+  EXPECT_NEAR(out(3, 4), 1.2f, tol(GetParam(), 1e-6, 4.9e-4));  // hw: depth_t's step
 }
 
 HF_INSTANTIATE_SCHEDULES(BilateralFilter);

@@ -19,11 +19,13 @@ TEST_P(Depth2Vertex, FrontoParallelPlane) {
   Image<Vec3f> expected(kW, kH);
   for (int y = 0; y < kH; ++y)
     for (int x = 0; x < kW; ++x) expected(x, y) = {(x - K.cx) / K.fx * 2.0f, (y - K.cy) / K.fy * 2.0f, 2.0f};
-  EXPECT_TRUE(images_near(out, expected, 1e-5));
+  // hw: coord_t's 2^-16 (1.5e-5) output step, rounded, plus the ray's rounding.
+  const double t = tol(GetParam(), 1e-6, 1.6e-5);
+  EXPECT_TRUE(images_near(out, expected, tol(GetParam(), 1e-5, 1.6e-5)));
   // Spot values pin the convention (integer pixel centres, y down).
-  EXPECT_NEAR(out(0, 0).x, -159.5f / 240.0f * 2.0f, 1e-6);
-  EXPECT_NEAR(out(0, 0).y, -119.5f / 240.0f * 2.0f, 1e-6);
-  EXPECT_NEAR(out(319, 239).x, 159.5f / 240.0f * 2.0f, 1e-6);
+  EXPECT_NEAR(out(0, 0).x, -159.5f / 240.0f * 2.0f, t);
+  EXPECT_NEAR(out(0, 0).y, -119.5f / 240.0f * 2.0f, t);
+  EXPECT_NEAR(out(319, 239).x, 159.5f / 240.0f * 2.0f, t);
 }
 
 TEST_P(Depth2Vertex, SlantedPlanePointsLieOnPlane) {
@@ -40,8 +42,11 @@ TEST_P(Depth2Vertex, SlantedPlanePointsLieOnPlane) {
   for (int y = 0; y < kH; ++y) {
     for (int x = 0; x < kW; ++x) {
       if (r.depth(x, y) == 0) continue;
-      ASSERT_NEAR(n.dot(to_eigen(out(x, y))), scene.planes[0].d, 1e-5) << "at (" << x << ", " << y << ")";
-      ASSERT_FLOAT_EQ(out(x, y).z, r.depth(x, y));
+      // hw: coord_t's 2^-16 step in each coordinate
+      ASSERT_NEAR(n.dot(to_eigen(out(x, y))), scene.planes[0].d, tol(GetParam(), 1e-5, 3e-5))
+          << "at (" << x << ", " << y << ")";
+      if (GetParam() == Schedule::hw) ASSERT_NEAR(out(x, y).z, r.depth(x, y), 7.7e-6);  // half a step
+      else ASSERT_FLOAT_EQ(out(x, y).z, r.depth(x, y));
       ++checked;
     }
   }
@@ -91,8 +96,9 @@ TEST_P(Depth2Vertex, AnisotropicIntrinsics) {
   depth(17, 6) = 3.0f;
   Image<Vec3f> out;
   depth2vertex(out, depth, K, GetParam());
-  EXPECT_NEAR(out(17, 6).x, (17 - 10.0f) / 500.0f * 3.0f, 1e-6);
-  EXPECT_NEAR(out(17, 6).y, (6 - 3.0f) / 250.0f * 3.0f, 1e-6);
+  const double t = tol(GetParam(), 1e-6, 1.6e-5);  // hw: coord_t's step
+  EXPECT_NEAR(out(17, 6).x, (17 - 10.0f) / 500.0f * 3.0f, t);
+  EXPECT_NEAR(out(17, 6).y, (6 - 3.0f) / 250.0f * 3.0f, t);
   EXPECT_NEAR(out(17, 6).z, 3.0f, 1e-6);
 }
 

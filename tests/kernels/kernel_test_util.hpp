@@ -21,8 +21,13 @@ inline void PrintTo(Schedule s, std::ostream* os) { *os << schedule_name(s); }
 
 namespace hf::test {
 
-/// The schedules the analytic tests run on. Add Schedule::hw here when it exists.
-inline std::vector<Schedule> tested_schedules() { return {Schedule::ref, Schedule::fast}; }
+/// The schedules the analytic tests run on: every schedule, the hw one C-simulated.
+inline std::vector<Schedule> tested_schedules() { return {Schedule::ref, Schedule::fast, Schedule::hw}; }
+
+/// An analytic test's tolerance: `float_tol` for ref and fast, `hw_tol` for the C-simulated
+/// fixed-point designs, whose quantisation steps src/hw/hw_types.hpp documents (each test says
+/// which step its hw tolerance comes from).
+inline double tol(Schedule s, double float_tol, double hw_tol) { return s == Schedule::hw ? hw_tol : float_tol; }
 
 inline std::string schedule_param_name(const ::testing::TestParamInfo<Schedule>& info) {
   return schedule_name(info.param);

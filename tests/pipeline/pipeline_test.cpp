@@ -114,6 +114,16 @@ TEST(Pipeline, FastScheduleTracksLikeRef) {
   EXPECT_NEAR(fast_ate, ref_ate, 0.05 * ref_ate) << "ref " << ref_ate << " m, fast " << fast_ate << " m";
 }
 
+// Issue 3: every kernel in hw (C-simulated fixed point) together changes ATE by less than 10 % of
+// ref's and loses no tracked frame.
+TEST(Pipeline, HwScheduleTracksLikeRef) {
+  const RunResult& ref = default_noisy_run(Schedule::ref);
+  const RunResult& hw = default_noisy_run(Schedule::hw);
+  EXPECT_GE(hw.tracked, ref.tracked);
+  const double ref_ate = ate_rmse(ref), hw_ate = ate_rmse(hw);
+  EXPECT_NEAR(hw_ate, ref_ate, 0.10 * ref_ate) << "ref " << ref_ate << " m, hw " << hw_ate << " m";
+}
+
 TEST(Pipeline, GarbageFramesRevertThePoseAndTheRunGoesOn) {
   io::SyntheticDataset data(test::synthetic_options(true));
   Config cfg = test::config_for(data.info());
