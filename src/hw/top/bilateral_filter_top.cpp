@@ -25,70 +25,41 @@ void bilateral_stages(const float* in, float* out, int rows, int cols, float gau
 
 }  // namespace
 
+// The four tops share one interface: AXI masters for the images, AXI-lite for the scalars.
+// clang-format off
+#define HF_BILATERAL_TOP_INTERFACE                                                 \
+  _Pragma("HLS INTERFACE m_axi port=in offset=slave bundle=gmem0 depth=307200")  \
+  _Pragma("HLS INTERFACE m_axi port=out offset=slave bundle=gmem1 depth=307200") \
+  _Pragma("HLS INTERFACE s_axilite port=in")                                     \
+  _Pragma("HLS INTERFACE s_axilite port=out")                                    \
+  _Pragma("HLS INTERFACE s_axilite port=rows")                                   \
+  _Pragma("HLS INTERFACE s_axilite port=cols")                                   \
+  _Pragma("HLS INTERFACE s_axilite port=gaussian_delta")                         \
+  _Pragma("HLS INTERFACE s_axilite port=e_delta_m")                              \
+  _Pragma("HLS INTERFACE s_axilite port=return")                                 \
+  _Pragma("HLS DATAFLOW")
+// clang-format on
+
 void bilateral_filter_top(const float* in, float* out, int rows, int cols, float gaussian_delta, float e_delta_m) {
-  // clang-format off
-#pragma HLS INTERFACE m_axi port=in offset=slave bundle=gmem0 depth=307200
-#pragma HLS INTERFACE m_axi port=out offset=slave bundle=gmem1 depth=307200
-#pragma HLS INTERFACE s_axilite port=in
-#pragma HLS INTERFACE s_axilite port=out
-#pragma HLS INTERFACE s_axilite port=rows
-#pragma HLS INTERFACE s_axilite port=cols
-#pragma HLS INTERFACE s_axilite port=gaussian_delta
-#pragma HLS INTERFACE s_axilite port=e_delta_m
-#pragma HLS INTERFACE s_axilite port=return
-#pragma HLS DATAFLOW
-  // clang-format on
+  HF_BILATERAL_TOP_INTERFACE
   bilateral_stages<5, true>(in, out, rows, cols, gaussian_delta, e_delta_m);
 }
 
 void bilateral_filter_5x5_exact_top(const float* in, float* out, int rows, int cols, float gaussian_delta,
                                     float e_delta_m) {
-  // clang-format off
-#pragma HLS INTERFACE m_axi port=in offset=slave bundle=gmem0 depth=307200
-#pragma HLS INTERFACE m_axi port=out offset=slave bundle=gmem1 depth=307200
-#pragma HLS INTERFACE s_axilite port=in
-#pragma HLS INTERFACE s_axilite port=out
-#pragma HLS INTERFACE s_axilite port=rows
-#pragma HLS INTERFACE s_axilite port=cols
-#pragma HLS INTERFACE s_axilite port=gaussian_delta
-#pragma HLS INTERFACE s_axilite port=e_delta_m
-#pragma HLS INTERFACE s_axilite port=return
-#pragma HLS DATAFLOW
-  // clang-format on
+  HF_BILATERAL_TOP_INTERFACE
   bilateral_stages<5, false>(in, out, rows, cols, gaussian_delta, e_delta_m);
 }
 
 void bilateral_filter_3x3_pwl_top(const float* in, float* out, int rows, int cols, float gaussian_delta,
                                   float e_delta_m) {
-  // clang-format off
-#pragma HLS INTERFACE m_axi port=in offset=slave bundle=gmem0 depth=307200
-#pragma HLS INTERFACE m_axi port=out offset=slave bundle=gmem1 depth=307200
-#pragma HLS INTERFACE s_axilite port=in
-#pragma HLS INTERFACE s_axilite port=out
-#pragma HLS INTERFACE s_axilite port=rows
-#pragma HLS INTERFACE s_axilite port=cols
-#pragma HLS INTERFACE s_axilite port=gaussian_delta
-#pragma HLS INTERFACE s_axilite port=e_delta_m
-#pragma HLS INTERFACE s_axilite port=return
-#pragma HLS DATAFLOW
-  // clang-format on
+  HF_BILATERAL_TOP_INTERFACE
   bilateral_stages<3, true>(in, out, rows, cols, gaussian_delta, e_delta_m);
 }
 
 void bilateral_filter_3x3_exact_top(const float* in, float* out, int rows, int cols, float gaussian_delta,
                                     float e_delta_m) {
-  // clang-format off
-#pragma HLS INTERFACE m_axi port=in offset=slave bundle=gmem0 depth=307200
-#pragma HLS INTERFACE m_axi port=out offset=slave bundle=gmem1 depth=307200
-#pragma HLS INTERFACE s_axilite port=in
-#pragma HLS INTERFACE s_axilite port=out
-#pragma HLS INTERFACE s_axilite port=rows
-#pragma HLS INTERFACE s_axilite port=cols
-#pragma HLS INTERFACE s_axilite port=gaussian_delta
-#pragma HLS INTERFACE s_axilite port=e_delta_m
-#pragma HLS INTERFACE s_axilite port=return
-#pragma HLS DATAFLOW
-  // clang-format on
+  HF_BILATERAL_TOP_INTERFACE
   bilateral_stages<3, false>(in, out, rows, cols, gaussian_delta, e_delta_m);
 }
 
