@@ -28,13 +28,7 @@ struct KernelTally {
   eval::KernelError err;
   double ref_ms = 0, hw_ms = 0;
   int calls = 0;
-  void add(const eval::KernelError& e) {
-    const double n = double(err.elements) + double(e.elements);
-    if (n > 0) err.mean_rel_error_pct = (err.mean_rel_error_pct * err.elements + e.mean_rel_error_pct * e.elements) / n;
-    err.max_abs_error = std::max(err.max_abs_error, e.max_abs_error);
-    err.validity_mismatches += e.validity_mismatches;
-    err.elements += e.elements;
-  }
+  void add(const eval::KernelError& e) { eval::merge(err, e); }
 };
 
 double time_ms(const std::function<void()>& f) {

@@ -14,19 +14,6 @@ namespace {
 
 int ceil_div(int a, int b) { return (a + b - 1) / b; }
 
-HwCostEstimate finish(const char* kernel, double cycles, int in_bytes, int out_bytes, double thesis_ms,
-                      const std::string& formula) {
-  HwCostEstimate e;
-  e.kernel = kernel;
-  e.cycles = cycles;
-  e.ms = cycles * kHwClockNs * 1e-6;
-  e.in_word_bytes = in_bytes;
-  e.out_word_bytes = out_bytes;
-  e.thesis_ms = thesis_ms;
-  e.formula = formula;
-  return e;
-}
-
 int compute_width(const HwCostInputs& in) { return in.input_width / in.ratio; }
 int compute_height(const HwCostInputs& in) { return in.input_height / in.ratio; }
 
@@ -47,7 +34,7 @@ HwCostEstimate hw_cost_mm2m_sample(const HwCostInputs& in) {
   std::ostringstream f;
   f << in.input_height << " rows x " << words << " words of 8 px x " << per_word
     << " cycle(s) per word (II=1, 8 PEs, 4 dividers)";
-  return finish("mm2m_sample", cycles, 16, 16, 0.38 * in.input_width * in.input_height / kThesisInputPixels,
+  return make_hw_cost_estimate("mm2m_sample", cycles, 16, 16, 0.38 * in.input_width * in.input_height / kThesisInputPixels,
                 f.str());
 }
 
@@ -58,7 +45,7 @@ HwCostEstimate hw_cost_bilateral_filter(const HwCostInputs& in) {
   const double cycles = double(h + r) * (w + r);
   std::ostringstream f;
   f << "(" << h << " + " << r << ") x (" << w << " + " << r << ") px at II=1 (5x5 window, radius-2 flush)";
-  return finish("bilateral_filter", cycles, 4, 4, 0.77 * w * h / kThesisComputePixels, f.str());
+  return make_hw_cost_estimate("bilateral_filter", cycles, 4, 4, 0.77 * w * h / kThesisComputePixels, f.str());
 }
 
 HwCostEstimate hw_cost_half_sample(const HwCostInputs& in) {
@@ -75,7 +62,7 @@ HwCostEstimate hw_cost_half_sample(const HwCostInputs& in) {
     h /= 2;
   }
   f << " words of 4 px at II=1 (" << in.levels - 1 << " calls)";
-  return finish("half_sample", cycles, 16, 8, 0.25 * inputs / kThesisHalfSampleInputs, f.str());
+  return make_hw_cost_estimate("half_sample", cycles, 16, 8, 0.25 * inputs / kThesisHalfSampleInputs, f.str());
 }
 
 HwCostEstimate hw_cost_depth2vertex(const HwCostInputs& in) {
@@ -89,7 +76,7 @@ HwCostEstimate hw_cost_depth2vertex(const HwCostInputs& in) {
     h /= 2;
   }
   f << " px at II=1 (" << in.levels << " levels; float in, 3 x float padded to 128 bit out)";
-  return finish("depth2vertex", cycles, 4, 16, 1.0 * cycles / kThesisPyramidPixels, f.str());
+  return make_hw_cost_estimate("depth2vertex", cycles, 4, 16, 1.0 * cycles / kThesisPyramidPixels, f.str());
 }
 
 HwCostEstimate hw_cost_vertex2normal(const HwCostInputs& in) {
@@ -105,7 +92,7 @@ HwCostEstimate hw_cost_vertex2normal(const HwCostInputs& in) {
     h /= 2;
   }
   f << " px at II=1 (" << in.levels << " levels, radius-1 flush)";
-  return finish("vertex2normal", cycles, 16, 16, 1.0 * pixels / kThesisPyramidPixels, f.str());
+  return make_hw_cost_estimate("vertex2normal", cycles, 16, 16, 1.0 * pixels / kThesisPyramidPixels, f.str());
 }
 
 }  // namespace hf::eval

@@ -35,6 +35,10 @@ struct HwCostEstimate {
   std::string formula;           ///< how `cycles` was computed, in words and numbers
 };
 
+/// An estimate from its parts: ms follows from cycles at kHwClockNs.
+HwCostEstimate make_hw_cost_estimate(const char* kernel, double cycles, int in_word_bytes, int out_word_bytes,
+                                     double thesis_ms, const std::string& formula);
+
 // One function per kernel; each is defined in the file of its kernel family
 // (hw_cost_images.cpp: mm2m_sample .. vertex2normal; hw_cost_tracking.cpp: track, reduce,
 // integrate; hw_cost_raycast.cpp: raycast). hw_cost_model() is in hw_cost_model.cpp.

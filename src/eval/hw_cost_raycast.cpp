@@ -39,15 +39,8 @@ HwCostEstimate hw_cost_raycast(const HwCostInputs& in) {
     << " fill; DRAM: " << fetches << " brick refills (" << (measured_fetches ? "C-sim count" : "typical") << ") x "
     << kBrickVoxels << " voxels = " << fetches * kBrickVoxels * 4 / 1e6 << " MB (" << fetches * 81 << " bursts of "
     << kBrickBurstBytes << " B) + " << px * 24 / 1e6 << " MB of vertex/normal maps";
-  HwCostEstimate e;
-  e.kernel = "raycast";
-  e.cycles = cycles;
-  e.ms = cycles * kHwClockNs * 1e-6;
-  e.in_word_bytes = 4;    // one voxel per refill beat
-  e.out_word_bytes = 24;  // vertex + normal, 3 floats each
-  e.thesis_ms = -1;
-  e.formula = f.str();
-  return e;
+  // in: one voxel per refill beat; out: vertex + normal, 3 floats each; the thesis has no raycast
+  return make_hw_cost_estimate("raycast", cycles, 4, 24, -1, f.str());
 }
 
 }  // namespace hf::eval

@@ -18,19 +18,6 @@ namespace hf::eval {
 
 namespace {
 
-HwCostEstimate finish(const char* kernel, double cycles, int in_bytes, int out_bytes, double thesis_ms,
-                      const std::string& formula) {
-  HwCostEstimate e;
-  e.kernel = kernel;
-  e.cycles = cycles;
-  e.ms = cycles * kHwClockNs * 1e-6;
-  e.in_word_bytes = in_bytes;
-  e.out_word_bytes = out_bytes;
-  e.thesis_ms = thesis_ms;
-  e.formula = formula;
-  return e;
-}
-
 constexpr double kThesisPassesPerFrame = 331000.0;  // see the file comment
 constexpr double kThesisTrackMs = 23.0, kThesisReduceMs = 3.31;
 constexpr double kThesisIntegrateTypicalFraction = 0.097;
@@ -70,7 +57,7 @@ HwCostEstimate hw_cost_track(const HwCostInputs& in) {
   const double p = passes(in, nullptr);
   f << "; thesis: " << kThesisTrackMs << " ms per " << kThesisPassesPerFrame << " passes (~7 cycles per pixel, its "
     << "II) scaled to " << p << " passes";
-  return finish("track", cycles, 24, 32, kThesisTrackMs * p / kThesisPassesPerFrame, f.str());
+  return make_hw_cost_estimate("track", cycles, 24, 32, kThesisTrackMs * p / kThesisPassesPerFrame, f.str());
 }
 
 HwCostEstimate hw_cost_reduce(const HwCostInputs& in) {
@@ -83,7 +70,7 @@ HwCostEstimate hw_cost_reduce(const HwCostInputs& in) {
   g << "(" << f.str() << ") px at II=1 (32 partitioned 98-bit accumulators, written as 128-bit words) + " << calls << " calls x (32 sums out + "
     << kReduceLatency << " fill); thesis: " << kThesisReduceMs << " ms per " << kThesisPassesPerFrame
     << " passes scaled to " << p;
-  return finish("reduce", cycles, 32, 16, kThesisReduceMs * p / kThesisPassesPerFrame, g.str());
+  return make_hw_cost_estimate("reduce", cycles, 32, 16, kThesisReduceMs * p / kThesisPassesPerFrame, g.str());
 }
 
 HwCostEstimate hw_cost_integrate(const HwCostInputs& in) {
@@ -96,7 +83,7 @@ HwCostEstimate hw_cost_integrate(const HwCostInputs& in) {
   f << w << "x" << h << " depth copy + " << voxels << " frustum-box voxels at II=1 ("
     << (measured ? "measured by the C-simulation" : "typical: 9.7 % of the volume, the thesis's figure") << ") + "
     << kIntegrateLatency << " fill; thesis: the same box at II=1 (16.2 ms = 9.7 % of 256^3, 168 ms the whole volume)";
-  return finish("integrate", cycles, 4, 4, voxels * kHwClockNs * 1e-6, f.str());
+  return make_hw_cost_estimate("integrate", cycles, 4, 4, voxels * kHwClockNs * 1e-6, f.str());
 }
 
 }  // namespace hf::eval

@@ -36,6 +36,15 @@ void KernelErrorAccumulator::merge(const KernelErrorAccumulator& o) {
   mismatches_ += o.mismatches_;
 }
 
+void merge(KernelError& total, const KernelError& e) {
+  const double n = double(total.elements) + double(e.elements);
+  if (n > 0)
+    total.mean_rel_error_pct = (total.mean_rel_error_pct * total.elements + e.mean_rel_error_pct * e.elements) / n;
+  total.max_abs_error = std::max(total.max_abs_error, e.max_abs_error);
+  total.validity_mismatches += e.validity_mismatches;
+  total.elements += e.elements;
+}
+
 KernelError KernelErrorAccumulator::result() const {
   KernelError e;
   e.mean_rel_error_pct = rel_count_ ? 100.0 * sum_rel_ / double(rel_count_) : 0.0;

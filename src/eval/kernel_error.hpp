@@ -18,6 +18,10 @@ struct KernelError {
   uint64_t elements = 0;           ///< elements valid in ref (the denominator of the mean)
 };
 
+/// Adds `e` (another batch of elements) into `total`: means weighted by element counts, the
+/// larger maximum, summed counts. For statistics gathered over several frames or levels.
+void merge(KernelError& total, const KernelError& e);
+
 /// Sums the statistics element by element. Elements valid in ref but not in test count as
 /// validity mismatches and are left out of the mean (their error is undefined); so are elements
 /// valid in test only. An element whose reference is exactly 0 adds to max_abs_error only.

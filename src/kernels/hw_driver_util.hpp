@@ -1,8 +1,10 @@
 #pragma once
 // Host-side helpers of the hw drivers (<kernel>_hw.cpp): not synthesizable, never included by
 // src/hw or a <kernel>_hw.hpp.
+#include <exception>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include <hls_stream.h>
 
@@ -31,6 +33,25 @@ class StreamHygiene {
   const char* kernel_;
   unsigned long long before_ = 0;
 };
+
+/// Runs `units` independent calls unit(0) .. unit(units - 1) of a top on the OpenMP threads, as
+/// that many compute units would run on the chip (each owns a disjoint part of the output, so
+/// the result does not depend on the split or the order). An exception thrown inside a unit (a
+/// stream read while empty) is rethrown here, on the calling thread, after all units ran.
+template <class Unit>
+void run_compute_units(int units, const Unit& unit) {
+  std::vector<std::exception_ptr> errors(units > 0 ? units : 0);
+#pragma omp parallel for schedule(dynamic, 1)
+  for (int u = 0; u < units; ++u) {
+    try {
+      unit(u);
+    } catch (...) {
+      errors[u] = std::current_exception();
+    }
+  }
+  for (const std::exception_ptr& e : errors)
+    if (e) std::rethrow_exception(e);
+}
 
 /// Throws std::invalid_argument when a runtime size exceeds the top's compile-time maximum.
 inline void check_max(const char* kernel, const char* what, int value, int max) {

@@ -24,7 +24,7 @@ eval::KernelError measure(int radius, hw::RangeExp e, bool noisy) {
     Image<float> ref, out;
     ref::bilateral_filter(ref, f.depth, p);
     hw::bilateral_filter_variant(out, f.depth, p, e);  // throws if a stream was left unread
-    merge_error(total, eval::compare_depth(ref, out));
+    eval::merge(total, eval::compare_depth(ref, out));
   }
   return total;
 }
@@ -50,7 +50,7 @@ TEST(BilateralFilterHw, DefaultDesignMeetsTheThesisTargetOnLr2Frames) {
       Image<float> ref, out;
       ref::bilateral_filter(ref, f.depth, BilateralParams{});
       ASSERT_NO_THROW(hw::bilateral_filter(out, f.depth, BilateralParams{}));
-      merge_error(total, eval::compare_depth(ref, out));
+      eval::merge(total, eval::compare_depth(ref, out));
     }
     RecordProperty(noisy ? "noisy" : "noise_free", describe(total));
     std::printf("bilateral 5x5 pwl (default), %s: %s\n", noisy ? "noisy" : "noise-free", describe(total).c_str());

@@ -22,7 +22,7 @@ TEST(Depth2VertexHw, MeetsTheThesisTargetOnLr2Frames) {
       for (int l = 0; l < kImageLevels; ++l) {
         Image<Vec3f> out;
         ASSERT_NO_THROW(hw::depth2vertex(out, f.pyramid[l], f.K.level(l)));  // streams drained
-        merge_error(total, eval::compare_vertex(f.vertex[l], out));
+        eval::merge(total, eval::compare_vertex(f.vertex[l], out));
       }
     }
     std::printf("depth2vertex, %s: %s\n", noisy ? "noisy" : "noise-free", describe(total).c_str());

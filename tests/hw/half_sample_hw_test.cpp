@@ -21,7 +21,7 @@ TEST(HalfSampleHw, MeetsTheThesisTargetOnLr2Frames) {
       for (int l = 1; l < kImageLevels; ++l) {
         Image<float> out;
         ASSERT_NO_THROW(hw::half_sample(out, f.pyramid[l - 1], HalfSampleParams{}));  // streams drained
-        merge_error(total, eval::compare_depth(f.pyramid[l], out));
+        eval::merge(total, eval::compare_depth(f.pyramid[l], out));
       }
     }
     std::printf("half_sample, %s: %s\n", noisy ? "noisy" : "noise-free", describe(total).c_str());

@@ -68,13 +68,4 @@ inline std::string describe(const eval::KernelError& e) {
 }
 
 /// Sums per-frame comparisons into one figure: mean weighted by elements, max of maxima.
-inline void merge_error(eval::KernelError& total, const eval::KernelError& e) {
-  const double n = double(total.elements) + double(e.elements);
-  if (n > 0)
-    total.mean_rel_error_pct = (total.mean_rel_error_pct * total.elements + e.mean_rel_error_pct * e.elements) / n;
-  if (e.max_abs_error > total.max_abs_error) total.max_abs_error = e.max_abs_error;
-  total.validity_mismatches += e.validity_mismatches;
-  total.elements += e.elements;
-}
-
 }  // namespace hf::test

@@ -29,7 +29,7 @@ TEST(Vertex2NormalHw, EqualsRefOnLr2Frames) {
       for (int l = 0; l < kImageLevels; ++l) {
         Image<Vec3f> out;
         ASSERT_NO_THROW(hw::vertex2normal(out, f.vertex[l]));  // streams drained
-        merge_error(total, eval::compare_normal(f.normal[l], out));
+        eval::merge(total, eval::compare_normal(f.normal[l], out));
         EXPECT_TRUE(bitwise_equal(out, f.normal[l])) << f.name() << ", level " << l;
       }
     }

@@ -3,12 +3,9 @@
 // into slabs of z, run as separate top calls on several threads, as several compute units would:
 // every voxel's update depends on that voxel alone, so the result is the same for any split.
 #include <algorithm>
-#include <atomic>
 #include <cmath>
 #include <cstddef>
-#include <exception>
 #include <string>
-#include <thread>
 #include <vector>
 
 #include "hw/top/integrate_top.hpp"
@@ -72,34 +69,17 @@ void integrate(Volume& vol, const Image<float>& depth, const Intrinsics& K, cons
 
   VoxelWord* voxels = reinterpret_cast<VoxelWord*>(vol.voxels.data());
   const int n = vol.resolution, slabs = std::min(kSlabs, n);
-  std::atomic<int> next{0};
-  std::atomic<unsigned long long> visited{0};
-  std::vector<std::exception_ptr> errors(kSlabs);
-  auto worker = [&] {
-    for (int s = next++; s < slabs; s = next++) {
-      IntegrateHwParams sp = hp;
-      sp.z_begin = s * n / slabs;
-      sp.z_end = (s + 1) * n / slabs;
-      unsigned v = 0;
-      try {
-        integrate_top(buf.data(), voxels, sp, &v);
-      } catch (...) {  // e.g. a stream read while empty: rethrown on the calling thread
-        errors[s] = std::current_exception();
-      }
-      visited += v;
-    }
-  };
+  std::vector<unsigned> visited(slabs, 0);
   StreamHygiene h("integrate");
-  const int threads = static_cast<int>(std::clamp(std::thread::hardware_concurrency(), 1u, 8u));
-  std::vector<std::thread> pool;
-  for (int t = 1; t < threads; ++t) pool.emplace_back(worker);
-  worker();
-  for (std::thread& t : pool) t.join();
-  for (const std::exception_ptr& e : errors)
-    if (e) std::rethrow_exception(e);
+  run_compute_units(slabs, [&](int s) {
+    IntegrateHwParams sp = hp;
+    sp.z_begin = s * n / slabs;
+    sp.z_end = (s + 1) * n / slabs;
+    integrate_top(buf.data(), voxels, sp, &visited[s]);
+  });
   h.check();
   vol.invalidate_occupancy();
-  counters().integrate_voxels += visited;
+  for (unsigned v : visited) counters().integrate_voxels += v;
 }
 
 }  // namespace hf::hw

@@ -7,7 +7,6 @@
 #include <cstddef>
 #include <stdexcept>
 #include <string>
-#include <thread>
 #include <vector>
 
 #include "hw/top/raycast_top.hpp"
@@ -103,24 +102,13 @@ void raycast(Image<Vec3f>& vertex, Image<Vec3f>& normal, int width, int height, 
   float* n_out = reinterpret_cast<float*>(normal.data.data());
   const int bands = height < kBands ? 1 : kBands;
   std::vector<unsigned> steps(bands, 0), fetches(bands, 0);
-  std::vector<std::exception_ptr> errors(bands);
   StreamHygiene h("raycast");
-  auto run = [&](int b) {
-    try {
-      RaycastArgs band = a;
-      band.row_begin = height * b / bands;
-      band.row_end = height * (b + 1) / bands;
-      raycast_top(voxels, empty.data(), v_out, n_out, band, &steps[b], &fetches[b]);
-    } catch (...) {
-      errors[b] = std::current_exception();
-    }
-  };
-  std::vector<std::thread> threads;
-  for (int b = 1; b < bands; ++b) threads.emplace_back(run, b);
-  run(0);
-  for (std::thread& t : threads) t.join();
-  for (const std::exception_ptr& e : errors)
-    if (e) std::rethrow_exception(e);
+  run_compute_units(bands, [&](int b) {
+    RaycastArgs band = a;
+    band.row_begin = height * b / bands;
+    band.row_end = height * (b + 1) / bands;
+    raycast_top(voxels, empty.data(), v_out, n_out, band, &steps[b], &fetches[b]);
+  });
   h.check();
   for (int b = 0; b < bands; ++b) {
     counters().raycast_steps += steps[b];
