@@ -9,9 +9,26 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 add_compile_options(-Wall -Wextra)
-# -O2 plus -march=x86-64-v2 keeps results identical across the machines CI and users have;
-# no -ffast-math: ref is the numerical oracle.
+# -O2, no -ffast-math: ref is the numerical oracle. On x86-64 we target x86-64-v2 (SSE4.1/4.2,
+# any x86 CPU since ~2009): one roundss per floor instead of a branchy SSE2 emulation, 6 % off
+# both schedules' raycast. v2 has no FMA, so no a*b+c is contracted and every schedule's float
+# results stay bit for bit what plain IEEE arithmetic gives (the fast-vs-ref tests rely on it).
+# -DHF_MARCH= (empty) builds for the compiler's default target instead.
 set(CMAKE_CXX_FLAGS_RELEASE "-O2 -DNDEBUG")
+include(CheckCXXCompilerFlag)
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64|amd64")
+  set(HF_MARCH "x86-64-v2" CACHE STRING "-march for x86-64 builds (empty: compiler default)")
+else()
+  set(HF_MARCH "" CACHE STRING "-march for x86-64 builds (empty: compiler default)")
+endif()
+if(HF_MARCH)
+  check_cxx_compiler_flag("-march=${HF_MARCH}" HF_HAS_MARCH)
+  if(HF_HAS_MARCH)
+    add_compile_options(-march=${HF_MARCH} -ffp-contract=off)
+  else()
+    message(STATUS "hlsfusion: compiler lacks -march=${HF_MARCH}; building for its default target")
+  endif()
+endif()
 
 option(HF_BUILD_TESTS "Build the test suite" ON)
 

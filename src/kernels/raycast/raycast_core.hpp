@@ -5,10 +5,13 @@
 #include "hlsfusion/vec.hpp"
 
 // The march calls the interpolation ~60 times per ray; GCC's heuristics leave it out of line.
+// HF_LAMBDA_INLINE is the same for a lambda (written after its parameter list).
 #if defined(__GNUC__) && !defined(__SYNTHESIS__)
 #define HF_ALWAYS_INLINE inline __attribute__((always_inline))
+#define HF_LAMBDA_INLINE __attribute__((always_inline))
 #else
 #define HF_ALWAYS_INLINE inline
+#define HF_LAMBDA_INLINE
 #endif
 
 namespace hf {

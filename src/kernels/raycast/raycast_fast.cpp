@@ -12,6 +12,7 @@
 
 #include "kernels/fast.hpp"
 #include "kernels/raycast/raycast_math.hpp"
+#include "kernels/raycast/raycast_simd.hpp"
 
 namespace hf::fast {
 namespace {
@@ -143,8 +144,14 @@ void derive_cells(const Volume& vol) {
     for (int o = 0; o < nb; ++o) {
       for (int l = 0; l < nb; ++l) {
         uint8_t* dst = out + o * stride_other + l * stride_line;
-        for (int bx = 0; bx < nb; ++bx) dst[bx] = 255;
-        for (int l2 = 0; l2 < nb; ++l2) {
+        // l2 = l gives d <= in(l), so a line l2 at least max_bx in(l) away cannot lower any d.
+        const uint8_t* own = in + o * stride_other + l * stride_line;
+        int reach = 0;
+        for (int bx = 0; bx < nb; ++bx) {
+          dst[bx] = own[bx];
+          reach = std::max(reach, static_cast<int>(own[bx]));
+        }
+        for (int l2 = std::max(0, l - reach + 1); l2 < std::min(nb, l + reach); ++l2) {
           const uint8_t* src = in + o * stride_other + l2 * stride_line;
           const uint8_t gap = static_cast<uint8_t>(std::min(std::abs(l - l2), 255));
 #pragma omp simd
@@ -214,10 +221,7 @@ void raycast(Image<Vec3f>& vertex, Image<Vec3f>& normal, int width, int height, 
   const Voxel* vox = vol.voxels.data();
   const float voxel = vol.voxel_size_m(), inv_voxel = 1.0f / voxel, max_cell = static_cast<float>(n - 1);
   const double voxel_d = 1.0 / inv_voxel;  // the voxel pitch the cell index uses
-  auto fetch = [vox, n](int x, int y, int z) {
-    return vox[static_cast<size_t>(x) + static_cast<size_t>(y) * n + static_cast<size_t>(z) * n * n].tsdf_float();
-  };
-  auto interp = [&](const Vec3f& q) { return volume_interp(fetch, n, inv_voxel, q); };
+  auto interp = [&](const Vec3f& q) HF_LAMBDA_INLINE { return voxel_interp(vox, n, inv_voxel, q); };
   const Rigid<float> T = to_rigid(pose);
   const Vec3f origin{T.t[0], T.t[1], T.t[2]};
   if (std::isfinite(dot(origin, origin))) check_steps(origin, vol.size_m, voxel, 0.75f * p.mu_m, p.far_m);
@@ -237,7 +241,7 @@ void raycast(Image<Vec3f>& vertex, Image<Vec3f>& normal, int width, int height, 
         return static_cast<int>(s < max_cell ? s : max_cell);
       };
       // Returns how far the samples from t on are vouched for (see raycast_march_skipping).
-      auto far = [&](float t) -> double {
+      auto far = [&](float t) HF_LAMBDA_INLINE -> double {
         const Vec3f q = origin + dir * t;
         const int cx = cell(q.x * inv_voxel - 0.5f), cy = cell(q.y * inv_voxel - 0.5f),
                   cz = cell(q.z * inv_voxel - 0.5f);
@@ -258,7 +262,8 @@ void raycast(Image<Vec3f>& vertex, Image<Vec3f>& normal, int width, int height, 
       };
       const float t = raycast_march_skipping(interp, far, origin, dir, t_near, t_far, voxel, 0.75f * p.mu_m);
       if (t < 0) continue;
-      raycast_surface(fetch, n, inv_voxel, voxel, origin, dir, t, vertex(x, y), normal(x, y));
+      vertex(x, y) = origin + dir * t;  // raycast_surface, with the gradient's samples in SIMD
+      surface_normal(voxel_gradient(vox, n, inv_voxel, voxel, vertex(x, y)), normal(x, y));
     }
   }
 }

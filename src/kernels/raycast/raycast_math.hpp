@@ -32,15 +32,19 @@ inline Vec3f volume_gradient(const Fetch& fetch, int n, float inv_voxel, float v
   return {at(voxel, 0, 0) - at(-voxel, 0, 0), at(0, voxel, 0) - at(0, -voxel, 0), at(0, 0, voxel) - at(0, 0, -voxel)};
 }
 
+/// A hit's normal: normalize(g), left as given (invalid) when the gradient g vanishes.
+inline void surface_normal(const Vec3f& g, Vec3f& normal) {
+  const float len2 = dot(g, g);
+  if (len2 > 0) normal = g * (1.0f / std::sqrt(len2));
+}
+
 /// The surface sample of a hit at ray parameter t: vertex = origin + t dir and normal =
 /// normalize(gradient), left as given (invalid) when the gradient vanishes.
 template <class Fetch>
 inline void raycast_surface(const Fetch& fetch, int n, float inv_voxel, float voxel, const Vec3f& origin,
                             const Vec3f& dir, float t, Vec3f& vertex, Vec3f& normal) {
   vertex = origin + dir * t;
-  const Vec3f g = volume_gradient(fetch, n, inv_voxel, voxel, vertex);
-  const float len2 = dot(g, g);
-  if (len2 > 0) normal = g * (1.0f / std::sqrt(len2));
+  surface_normal(volume_gradient(fetch, n, inv_voxel, voxel, vertex), normal);
 }
 
 /// Marches origin + t dir from t_near: large steps while tsdf >= 0.8 (far from any surface),
