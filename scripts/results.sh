@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Regenerates the engine results in docs/RESULTS.md: the synthetic default (ICL-NUIM lr2 camera
-# path, Kinect noise model) at 320x240 / 256^3 with rates 1 and 2, ref schedule, all frames
-# unless FRAMES is set. Takes ~10 minutes on a 2-core machine.
+# path, Kinect noise model) at 320x240 / 256^3 with rates 1 and 2, ref and fast schedules, all frames
+# unless FRAMES is set; then hlsfusion bench (ref vs fast, four configurations) and the hw
+# schedule's kernels --accuracy / --end-to-end. Takes ~25 minutes on a 2-core machine.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 FRAMES=${FRAMES:-880}
@@ -36,6 +37,16 @@ for cfg in "${bench_cfgs[@]}"; do
     echo; } >> "$bench_out"
   i=$((i + 1))
 done
+
+# bench.txt as one markdown row per configuration: flags, ref and fast medians, speedup, fast
+# p90 and FPS, peak RSS.
+bench_summary() {
+  echo "| configuration | ref median [ms] | fast median [ms] | speedup | fast p90 [ms] | fast FPS | fast peak RSS [MiB] |"
+  echo "|---|---:|---:|---:|---:|---:|---:|"
+  awk '/^\$ / { sub(/^.*--frames [0-9]+ /, ""); cfg = $0 }
+       /^frame / { ref = $2; fast = $4; p90 = $5; speedup = $6 }
+       /^fast: / { fps = $8; rss = $12; printf "| `%s` | %s | %s | %s | %s | %s | %s |\n", cfg, ref, fast, speedup, p90, fps, rss }' "$1"
+}
 
 # The hw schedule (HLS designs, C-simulated): table 4.1 beside ours, and the SLAM loop with each
 # hw kernel swapped in (issue 3).
@@ -77,6 +88,8 @@ done
   echo
   echo "Both schedules on the same $BENCH_FRAMES frames in one process (frames preloaded; median and p90 per"
   echo "frame; speedup = ref median / fast median; with fast, reduce is fused into track). JSON: docs/bench_N.json."
+  echo
+  bench_summary "$bench_out"
   echo
   echo '```'
   cat "$bench_out"
@@ -128,6 +141,11 @@ table=$(mktemp)
   echo "against ref (\`hlsfusion kernels --accuracy $HW_ACC_ARGS\`, thesis table 4.1 beside ours):"
   echo
   cut -d'|' -f1-8 "$OUT/hw_accuracy.md" | sed 's/$/|/'
+  echo
+  echo "ref vs fast on the same $BENCH_FRAMES frames in one process (\`hlsfusion bench --synthetic --frames $BENCH_FRAMES\`"
+  echo "plus the flags in the first column; per-kernel times in docs/RESULTS.md, JSON in docs/bench_N.json):"
+  echo
+  bench_summary "$bench_out"
   echo
   echo "and inside the SLAM loop, 200 frames (\`hlsfusion kernels --end-to-end $HW_E2E_ARGS\`; \"all\" = every"
   echo "kernel with a hw design in hw):"
