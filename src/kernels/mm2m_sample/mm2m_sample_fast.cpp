@@ -1,7 +1,6 @@
-// mm2m_sample of the fast schedule: a vectorised loop over mm2m_pixel per row, rows in parallel
-// only for very large maps. It keeps ref's division (a reciprocal multiply would save nothing
-// measurable on a memory-bound map and would move results by 1 ulp), so the output equals ref
-// bit for bit.
+// mm2m_sample of the fast schedule: rows in parallel (OpenMP, static schedule), each a plain loop
+// over mm2m_pixel. It keeps ref's division (a reciprocal multiply would save nothing measurable on
+// a memory-bound 320x240 map and would move results by 1 ulp), so the output equals ref bit for bit.
 #include <cmath>
 #include <string>
 
@@ -11,20 +10,9 @@
 namespace hf::fast {
 
 namespace {
-/// Below this many output pixels the loop stays on the calling thread: mm2m runs first in a
-/// frame, when the other thread has gone to sleep, and the map is memory-bound. Measured with
-/// `hlsfusion bench --frames 20 [--ratio 1]`: at 320x240 parallel rows 0.10-0.20 ms (0.6-1.1x
-/// ref), one thread 0.08 ms (1.4x); at 640x480 both ~0.24 ms (0.9x ref's 0.22 ms).
-constexpr long long kMinParallelPixels = 1 << 21;
-
-/// One output row: every ratio-th raw pixel, divided as mm2m_pixel does (vectorised: IEEE
-/// division per lane, the same value as ref's scalar one).
-template <int kRatio>
-void convert_row(const uint16_t* __restrict row, float* __restrict out, int w, int ratio, float units) {
-  const int step = kRatio > 0 ? kRatio : ratio;
-#pragma omp simd
-  for (int x = 0; x < w; ++x) out[x] = mm2m_pixel(row[static_cast<size_t>(x) * step], units);
-}
+/// Below this many pixels (the 80x60 pyramid level) the work is a few microseconds, less than
+/// waking a second thread costs, so the loop stays on the calling thread.
+constexpr int kMinParallelPixels = 8192;
 }  // namespace
 
 void mm2m_sample(Image<float>& out, const Image<uint16_t>& in, const Mm2mParams& p) {
@@ -40,11 +28,12 @@ void mm2m_sample(Image<float>& out, const Image<uint16_t>& in, const Mm2mParams&
   const float units = p.units_per_metre;
   const uint16_t* src = in.data.data();
   float* dst = out.data.data();
-  // The common ratios get a constant stride, which the vectoriser turns into shuffles.
-  auto convert = ratio == 1 ? convert_row<1> : ratio == 2 ? convert_row<2> : convert_row<0>;
 #pragma omp parallel for schedule(static) if (static_cast<long long>(w) * h >= kMinParallelPixels)
-  for (int y = 0; y < h; ++y)
-    convert(src + static_cast<size_t>(y) * ratio * in.width, dst + static_cast<size_t>(y) * w, w, ratio, units);
+  for (int y = 0; y < h; ++y) {
+    const uint16_t* row = src + static_cast<size_t>(y) * ratio * in.width;
+    float* o = dst + static_cast<size_t>(y) * w;
+    for (int x = 0; x < w; ++x) o[x] = mm2m_pixel(row[static_cast<size_t>(x) * ratio], units);
+  }
 }
 
 }  // namespace hf::fast
