@@ -3,7 +3,8 @@
 // how many bricks away the nearest such block is. A sample in an empty region is never
 // interpolated (raycast_march_skipping), and the march jumps over the whole empty cube of bricks
 // around it in a few float operations. Every sample that is interpolated is ref's sample at
-// ref's t, so the maps equal ref's bit for bit; only the work differs.
+// ref's t, computed with SSE4.1 by ref's own operations (raycast_simd.hpp), so the maps equal
+// ref's bit for bit; only the work differs.
 #include <cmath>
 #include <cstdlib>
 #include <limits>
