@@ -17,6 +17,7 @@
 
 #include "kernels/bilateral_filter/bilateral_filter_math.hpp"
 #include "kernels/fast.hpp"
+#include "kernels/input_checks.hpp"
 
 namespace hf::fast {
 
@@ -77,9 +78,7 @@ void filter(Image<float>& out, const Image<float>& in, const BilateralParams& p)
 }  // namespace
 
 void bilateral_filter(Image<float>& out, const Image<float>& in, const BilateralParams& p) {
-  if (in.width < 0 || in.height < 0 || in.size() != static_cast<size_t>(in.width) * static_cast<size_t>(in.height))
-    throw InputError("bilateral_filter: depth image is " + std::to_string(in.width) + "x" + std::to_string(in.height) +
-                     " but holds " + std::to_string(in.size()) + " pixels");
+  check_image_shape("bilateral_filter", "depth image", in);
   if (!(p.e_delta_m > 0.0f) || !std::isfinite(p.e_delta_m) || !(p.gaussian_delta > 0.0f) ||
       !std::isfinite(p.gaussian_delta))
     throw InputError("bilateral_filter: e_delta_m (" + std::to_string(p.e_delta_m) + ") and gaussian_delta (" +

@@ -8,6 +8,7 @@
 #include "kernels/bilateral_filter/bilateral_filter_hw_variants.hpp"
 #include "kernels/hw.hpp"
 #include "kernels/hw_driver_util.hpp"
+#include "kernels/input_checks.hpp"
 
 namespace hf::hw {
 
@@ -23,9 +24,7 @@ void bilateral_filter_variant(Image<float>& out, const Image<float>& in, const B
                                 std::to_string(p.e_delta_m) + ", " + std::to_string(p.gaussian_delta) + ")");
   check_max("bilateral_filter", "width", in.width, kBilateralMaxCols);
   check_max("bilateral_filter", "height", in.height, kBilateralMaxRows);
-  if (in.size() != static_cast<size_t>(in.width) * static_cast<size_t>(in.height))
-    throw std::invalid_argument("hw bilateral_filter: depth image is " + std::to_string(in.width) + "x" +
-                                std::to_string(in.height) + " but holds " + std::to_string(in.size()) + " pixels");
+  check_image_shape("hw bilateral_filter", "depth image", in);
   out.resize(in.width, in.height);
   if (out.empty()) return;
 

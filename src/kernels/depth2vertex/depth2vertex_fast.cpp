@@ -6,6 +6,7 @@
 
 #include "kernels/depth2vertex/depth2vertex_math.hpp"
 #include "kernels/fast.hpp"
+#include "kernels/input_checks.hpp"
 
 namespace hf::fast {
 
@@ -16,10 +17,7 @@ constexpr int kMinParallelPixels = 8192;
 }  // namespace
 
 void depth2vertex(Image<Vec3f>& out, const Image<float>& depth, const Intrinsics& K) {
-  if (depth.width < 0 || depth.height < 0 ||
-      depth.size() != static_cast<size_t>(depth.width) * static_cast<size_t>(depth.height))
-    throw InputError("depth2vertex: depth image is " + std::to_string(depth.width) + "x" +
-                     std::to_string(depth.height) + " but holds " + std::to_string(depth.size()) + " pixels");
+  check_image_shape("depth2vertex", "depth image", depth);
   if (!(K.fx != 0.0f) || !(K.fy != 0.0f) || !std::isfinite(K.fx) || !std::isfinite(K.fy) || !std::isfinite(K.cx) ||
       !std::isfinite(K.cy))
     throw InputError("depth2vertex: intrinsics must be finite with non-zero focal lengths (fx " +

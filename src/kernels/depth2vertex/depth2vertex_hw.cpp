@@ -10,16 +10,14 @@
 #include "hw/word_pack.hpp"
 #include "kernels/hw.hpp"
 #include "kernels/hw_driver_util.hpp"
+#include "kernels/input_checks.hpp"
 
 namespace hf::hw {
 
 void depth2vertex(Image<Vec3f>& out, const Image<float>& depth, const Intrinsics& K) {
   check_max("depth2vertex", "width", depth.width, kDepth2VertexMaxCols);
   check_max("depth2vertex", "height", depth.height, kDepth2VertexMaxRows);
-  if (depth.size() != static_cast<size_t>(depth.width) * static_cast<size_t>(depth.height))
-    throw std::invalid_argument("hw depth2vertex: depth image is " + std::to_string(depth.width) + "x" +
-                                std::to_string(depth.height) + " but holds " + std::to_string(depth.size()) +
-                                " pixels");
+  check_image_shape("hw depth2vertex", "depth image", depth);
   if (!(K.fx > 1.0f) || !(K.fy > 1.0f))
     throw std::invalid_argument("hw depth2vertex: the design needs focal lengths above 1 px (fx " +
                                 std::to_string(K.fx) + ", fy " + std::to_string(K.fy) + ")");

@@ -7,6 +7,7 @@
 
 #include "kernels/fast.hpp"
 #include "kernels/half_sample/half_sample_math.hpp"
+#include "kernels/input_checks.hpp"
 
 namespace hf::fast {
 
@@ -17,9 +18,7 @@ constexpr int kMinParallelPixels = 8192;
 }  // namespace
 
 void half_sample(Image<float>& out, const Image<float>& in, const HalfSampleParams& p) {
-  if (in.width < 0 || in.height < 0 || in.size() != static_cast<size_t>(in.width) * static_cast<size_t>(in.height))
-    throw InputError("half_sample: depth image is " + std::to_string(in.width) + "x" + std::to_string(in.height) +
-                     " but holds " + std::to_string(in.size()) + " pixels");
+  check_image_shape("half_sample", "depth image", in);
   // e_delta <= 0 would drop even the top-left pixel and divide by a zero count.
   if (!(p.e_delta_m > 0.0f) || !std::isfinite(p.e_delta_m))
     throw InputError("half_sample: e_delta_m must be positive and finite (got " + std::to_string(p.e_delta_m) + ")");

@@ -8,15 +8,14 @@
 #include "kernels/half_sample/half_sample_hw.hpp"
 #include "kernels/hw.hpp"
 #include "kernels/hw_driver_util.hpp"
+#include "kernels/input_checks.hpp"
 
 namespace hf::hw {
 
 void half_sample(Image<float>& out, const Image<float>& in, const HalfSampleParams& p) {
   check_max("half_sample", "width", in.width, kHalfSampleMaxCols);
   check_max("half_sample", "height", in.height, kHalfSampleMaxRows);
-  if (in.size() != static_cast<size_t>(in.width) * static_cast<size_t>(in.height))
-    throw std::invalid_argument("hw half_sample: depth image is " + std::to_string(in.width) + "x" +
-                                std::to_string(in.height) + " but holds " + std::to_string(in.size()) + " pixels");
+  check_image_shape("hw half_sample", "depth image", in);
   out.resize(in.width / 2, in.height / 2);
   if (out.empty()) return;
 

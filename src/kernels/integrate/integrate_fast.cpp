@@ -18,6 +18,7 @@
 #include "kernels/fast.hpp"
 #include "kernels/integrate/integrate_math.hpp"
 #include "kernels/raycast/raycast_math.hpp"
+#include "kernels/input_checks.hpp"
 
 namespace hf::fast {
 namespace {
@@ -101,14 +102,8 @@ struct RowScratch {
 
 void integrate(Volume& vol, const Image<float>& depth, const Intrinsics& K, const Pose& pose,
                const IntegrateParams& p) {
-  const long long n3 = static_cast<long long>(vol.resolution) * vol.resolution * vol.resolution;
-  if (vol.resolution <= 0 || vol.voxels.size() != static_cast<size_t>(n3))
-    throw InputError("integrate: volume of resolution " + std::to_string(vol.resolution) + " holds " +
-                     std::to_string(vol.voxels.size()) + " voxels (needs resolution^3 > 0)");
-  if (depth.width < 0 || depth.height < 0 ||
-      depth.data.size() != static_cast<size_t>(depth.width) * static_cast<size_t>(depth.height))
-    throw InputError("integrate: depth image " + std::to_string(depth.width) + "x" + std::to_string(depth.height) +
-                     " holds " + std::to_string(depth.data.size()) + " pixels");
+  check_volume_shape("integrate", vol);
+  check_image_shape("integrate", "depth image", depth);
   const int n = vol.resolution;
   const float vs = vol.voxel_size_m();
   const Rigid<float> world_to_cam = to_rigid(Pose(pose.inverse()));

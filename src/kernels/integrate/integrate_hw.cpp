@@ -11,6 +11,7 @@
 #include "hw/top/integrate_top.hpp"
 #include "kernels/hw.hpp"
 #include "kernels/hw_driver_util.hpp"
+#include "kernels/input_checks.hpp"
 
 namespace hf::hw {
 
@@ -33,14 +34,8 @@ void to_array(float (&m)[12], const Rigid<float>& r) {
 
 void integrate(Volume& vol, const Image<float>& depth, const Intrinsics& K, const Pose& pose,
                const IntegrateParams& p) {
-  const long long n3 = static_cast<long long>(vol.resolution) * vol.resolution * vol.resolution;
-  if (vol.resolution <= 0 || vol.voxels.size() != static_cast<size_t>(n3))
-    throw InputError("hw integrate: volume of resolution " + std::to_string(vol.resolution) + " holds " +
-                     std::to_string(vol.voxels.size()) + " voxels (needs resolution^3 > 0)");
-  if (depth.width < 0 || depth.height < 0 ||
-      depth.data.size() != static_cast<size_t>(depth.width) * static_cast<size_t>(depth.height))
-    throw InputError("hw integrate: depth image " + std::to_string(depth.width) + "x" +
-                     std::to_string(depth.height) + " holds " + std::to_string(depth.data.size()) + " pixels");
+  check_volume_shape("hw integrate", vol);
+  check_image_shape("hw integrate", "depth image", depth);
   check_max("integrate", "width", depth.width, kIntegrateMaxCols);
   check_max("integrate", "height", depth.height, kIntegrateMaxRows);
   check_max("integrate", "volume resolution", vol.resolution, kIntegrateMaxResolution);

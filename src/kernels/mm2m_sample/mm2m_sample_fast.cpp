@@ -6,6 +6,7 @@
 
 #include "kernels/fast.hpp"
 #include "kernels/mm2m_sample/mm2m_sample_math.hpp"
+#include "kernels/input_checks.hpp"
 
 namespace hf::fast {
 
@@ -16,9 +17,7 @@ constexpr int kMinParallelPixels = 8192;
 }  // namespace
 
 void mm2m_sample(Image<float>& out, const Image<uint16_t>& in, const Mm2mParams& p) {
-  if (in.width < 0 || in.height < 0 || in.size() != static_cast<size_t>(in.width) * static_cast<size_t>(in.height))
-    throw InputError("mm2m_sample: depth image is " + std::to_string(in.width) + "x" + std::to_string(in.height) +
-                     " but holds " + std::to_string(in.size()) + " pixels");
+  check_image_shape("mm2m_sample", "depth image", in);
   if (p.ratio < 1) throw InputError("mm2m_sample: ratio must be at least 1 (got " + std::to_string(p.ratio) + ")");
   if (!(p.units_per_metre > 0.0f) || !std::isfinite(p.units_per_metre))
     throw InputError("mm2m_sample: units_per_metre must be positive and finite (got " +

@@ -14,6 +14,7 @@
 #include "kernels/fast.hpp"
 #include "kernels/raycast/raycast_math.hpp"
 #include "kernels/raycast/raycast_simd.hpp"
+#include "kernels/input_checks.hpp"
 
 namespace hf::fast {
 namespace {
@@ -23,10 +24,7 @@ constexpr int kSub = 1 << kSubShift;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
 void check_inputs(const Volume& vol, const RaycastParams& p, int width, int height) {
-  const long long n = vol.resolution;
-  if (n <= 0 || vol.voxels.size() != static_cast<size_t>(n * n * n))
-    throw InputError("raycast: volume of resolution " + std::to_string(n) + " holds " +
-                     std::to_string(vol.voxels.size()) + " voxels (needs resolution^3 > 0)");
+  check_volume_shape("raycast", vol);
   if (!(vol.size_m > 0) || !std::isfinite(vol.size_m))
     throw InputError("raycast: volume size " + std::to_string(vol.size_m) + " m must be positive and finite");
   // A zero or NaN step would march forever (ref would hang).

@@ -13,6 +13,7 @@
 #include "kernels/hw.hpp"
 #include "kernels/hw_driver_util.hpp"
 #include "kernels/raycast/raycast_math.hpp"
+#include "kernels/input_checks.hpp"
 
 namespace hf::hw {
 
@@ -61,10 +62,7 @@ std::vector<unsigned> empty_bricks(const Volume& vol) {
 
 void raycast(Image<Vec3f>& vertex, Image<Vec3f>& normal, int width, int height, const Volume& vol,
              const Intrinsics& K, const Pose& pose, const RaycastParams& p) {
-  const long long n = vol.resolution;
-  if (n <= 0 || vol.voxels.size() != static_cast<size_t>(n * n * n))
-    throw InputError("hw raycast: volume of resolution " + std::to_string(n) + " holds " +
-                     std::to_string(vol.voxels.size()) + " voxels (needs resolution^3 > 0)");
+  check_volume_shape("hw raycast", vol);
   check_max("raycast", "width", width, kRaycastMaxCols);
   check_max("raycast", "height", height, kRaycastMaxRows);
   check_max("raycast", "volume resolution", vol.resolution, kRaycastMaxRes);

@@ -8,14 +8,13 @@
 #include "kernels/fast.hpp"
 #include "kernels/reduce/reduce_math.hpp"
 #include "kernels/reduce/reduce_rows.hpp"
+#include "kernels/input_checks.hpp"
 
 namespace hf::fast {
 
 void reduce(ReduceSums& out, const Image<TrackData>& track) {
   const int w = track.width, h = track.height;
-  if (w < 0 || h < 0 || track.size() != static_cast<size_t>(w) * static_cast<size_t>(h))
-    throw InputError("reduce: track image is " + std::to_string(w) + "x" + std::to_string(h) + " but holds " +
-                     std::to_string(track.size()) + " elements");
+  check_image_shape("reduce", "track image", track, "elements");
   double* rows = fast_detail::thread_row_sums(h);
 #pragma omp parallel for schedule(dynamic, 8)
   for (int y = 0; y < h; ++y) {

@@ -7,16 +7,14 @@
 #include "hw/top/reduce_top.hpp"
 #include "kernels/hw.hpp"
 #include "kernels/hw_driver_util.hpp"
+#include "kernels/input_checks.hpp"
 
 namespace hf::hw {
 
 static_assert(sizeof(TrackWord) == sizeof(TrackData), "TrackWord must mirror TrackData");
 
 void reduce(ReduceSums& out, const Image<TrackData>& track) {
-  if (track.width < 0 || track.height < 0 ||
-      track.size() != static_cast<size_t>(track.width) * static_cast<size_t>(track.height))
-    throw InputError("hw reduce: track image is " + std::to_string(track.width) + "x" +
-                     std::to_string(track.height) + " but holds " + std::to_string(track.size()) + " elements");
+  check_image_shape("hw reduce", "track image", track, "elements");
   check_max("reduce", "pixels", static_cast<int>(track.size()), kReduceMaxPixels);
   static std::vector<TrackWord> in;
   in.resize(track.size());

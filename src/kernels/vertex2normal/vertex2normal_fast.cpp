@@ -7,6 +7,7 @@
 
 #include "kernels/fast.hpp"
 #include "kernels/vertex2normal/vertex2normal_math.hpp"
+#include "kernels/input_checks.hpp"
 
 namespace hf::fast {
 
@@ -17,9 +18,7 @@ constexpr int kMinParallelPixels = 8192;
 }  // namespace
 
 void vertex2normal(Image<Vec3f>& out, const Image<Vec3f>& v) {
-  if (v.width < 0 || v.height < 0 || v.size() != static_cast<size_t>(v.width) * static_cast<size_t>(v.height))
-    throw InputError("vertex2normal: vertex map is " + std::to_string(v.width) + "x" + std::to_string(v.height) +
-                     " but holds " + std::to_string(v.size()) + " pixels");
+  check_image_shape("vertex2normal", "vertex map", v);
   out.resize(v.width, v.height);
   const int w = v.width, h = v.height;
   const Vec3f* src = v.data.data();

@@ -8,6 +8,7 @@
 #include "kernels/hw.hpp"
 #include "kernels/hw_driver_util.hpp"
 #include "kernels/vertex2normal/vertex2normal_hw.hpp"
+#include "kernels/input_checks.hpp"
 
 namespace hf::hw {
 
@@ -16,10 +17,7 @@ static_assert(kHwInvalidNormal == kInvalidNormal, "the hw vertex2normal's invali
 void vertex2normal(Image<Vec3f>& out, const Image<Vec3f>& vertex) {
   check_max("vertex2normal", "width", vertex.width, kVertex2NormalMaxCols);
   check_max("vertex2normal", "height", vertex.height, kVertex2NormalMaxRows);
-  if (vertex.size() != static_cast<size_t>(vertex.width) * static_cast<size_t>(vertex.height))
-    throw std::invalid_argument("hw vertex2normal: vertex map is " + std::to_string(vertex.width) + "x" +
-                                std::to_string(vertex.height) + " but holds " + std::to_string(vertex.size()) +
-                                " points");
+  check_image_shape("hw vertex2normal", "vertex map", vertex, "points");
   out.resize(vertex.width, vertex.height);
   if (out.empty()) return;
 
