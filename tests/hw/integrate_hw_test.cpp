@@ -16,6 +16,7 @@
 #include "kernels/hw.hpp"
 #include "kernels/kernel_test_util.hpp"
 #include "kernels/ref.hpp"
+#include "support/depth_sequence.hpp"
 #include "support/synthetic_fixture.hpp"
 
 namespace hf::test {
@@ -26,29 +27,8 @@ constexpr float kSize = 8.0f;
 constexpr int kFrames = 3;
 constexpr int kFrameStride = 8;  // frames 0, 8, 16: ~0.15 m of real camera motion
 
-struct Sequence {
-  Intrinsics K;
-  std::vector<Image<float>> depth;
-  std::vector<Pose> pose;
-};
 
-Sequence make_sequence(bool noisy) {
-  Sequence s;
-  io::SyntheticDataset ds(synthetic_options(noisy));
-  s.K = ds.info().camera.scaled(2.0f);
-  Pose start = Pose::Identity();
-  start.topRightCorner<3, 1>() = *ds.info().suggested_init_pose * kSize;
-  const Eigen::Matrix4d first_inv = ds.info().ground_truth[0].pose.inverse();
-  for (int i = 0; i < kFrames; ++i) {
-    const size_t f = static_cast<size_t>(i) * kFrameStride;
-    const DepthFrame frame = ds.frame(f);
-    Image<float> d;
-    ref::mm2m_sample(d, frame.depth, Mm2mParams{2, frame.units_per_metre});
-    s.depth.push_back(std::move(d));
-    s.pose.push_back(start * (first_inv * ds.info().ground_truth[f].pose).cast<float>());
-  }
-  return s;
-}
+DepthSequence make_sequence(bool noisy) { return make_depth_sequence(noisy, kFrames, kFrameStride, kSize); }
 
 class IntegrateHwOnRealFrames : public ::testing::TestWithParam<bool> {};
 
@@ -61,7 +41,7 @@ class IntegrateHwOnRealFrames : public ::testing::TestWithParam<bool> {};
 // sdf at -mu. Bounds: the target, then the measured values with a 2-3x margin.
 TEST_P(IntegrateHwOnRealFrames, MatchesRef) {
   const bool noisy = GetParam();
-  const Sequence seq = make_sequence(noisy);
+  const DepthSequence seq = make_sequence(noisy);
   Volume by_ref(kRes, kSize), by_hw(kRes, kSize);
   double ref_ms = 0, hw_ms = 0;
   const hw::HwCounters before = hw::counters();

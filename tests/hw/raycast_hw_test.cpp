@@ -19,6 +19,7 @@
 #include "hlsfusion/kernels.hpp"
 #include "kernels/hw.hpp"
 #include "kernels/ref.hpp"
+#include "support/depth_sequence.hpp"
 #include "support/synthetic_fixture.hpp"
 
 namespace hf::test {
@@ -47,21 +48,12 @@ struct RealVolume {
 };
 
 RealVolume make_volume(bool noise) {
+  const DepthSequence seq = make_depth_sequence(noise, kFrames, kFrameStride, kSize);
   RealVolume r;
-  io::SyntheticDataset ds(synthetic_options(noise));
-  r.K = ds.info().camera.scaled(2.0f);
-  Pose start = Pose::Identity();
-  start.topRightCorner<3, 1>() = *ds.info().suggested_init_pose * kSize;
-  const Eigen::Matrix4d first_inv = ds.info().ground_truth[0].pose.inverse();
+  r.K = seq.K;
+  r.pose = seq.pose;
   r.vol = std::make_unique<Volume>(kRes, kSize);
-  for (int i = 0; i < kFrames; ++i) {
-    const size_t f = static_cast<size_t>(i) * kFrameStride;
-    const DepthFrame frame = ds.frame(f);
-    Image<float> d;
-    ref::mm2m_sample(d, frame.depth, Mm2mParams{2, frame.units_per_metre});
-    r.pose.push_back(start * (first_inv * ds.info().ground_truth[f].pose).cast<float>());
-    ref::integrate(*r.vol, d, r.K, r.pose.back(), {});
-  }
+  for (int i = 0; i < kFrames; ++i) ref::integrate(*r.vol, seq.depth[i], r.K, r.pose[i], {});
   return r;
 }
 

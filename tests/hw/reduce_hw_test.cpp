@@ -7,7 +7,7 @@
 #include <cstdio>
 
 #include "eval/kernel_error.hpp"
-#include "hw/tracking_frames.hpp"
+#include "support/tracking_frames.hpp"
 #include "kernels/hw.hpp"
 #include "kernels/ref.hpp"
 

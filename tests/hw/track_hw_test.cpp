@@ -10,7 +10,7 @@
 
 #include "eval/kernel_error.hpp"
 #include "hw/top/track_top.hpp"
-#include "hw/tracking_frames.hpp"
+#include "support/tracking_frames.hpp"
 #include "kernels/hw.hpp"
 #include "kernels/hw_driver_util.hpp"
 #include "kernels/ref.hpp"

@@ -21,6 +21,7 @@
 #include "kernels/ref.hpp"
 #include "support/compare.hpp"
 #include "support/synthetic_fixture.hpp"
+#include "support/tracking_frames.hpp"
 
 namespace hf::test {
 namespace {
@@ -60,69 +61,15 @@ Image<TrackPx> wrap(const Image<TrackData>& t) {
   return w;
 }
 
-/// One pyramid level of a frame: camera-frame vertex and normal maps (ref stages, as the pipeline).
-struct Level {
-  Image<float> depth;
-  Image<Vec3f> vertex, normal;
-};
-
-/// A frame pair: the current frame's 3-level pyramid, the model maps (previous frame, world frame),
-/// the poses, and the compute-size intrinsics.
-struct FramePair {
-  size_t index = 0;  ///< the model frame; the current frame is index + 1
-  Level level[3];
-  Image<Vec3f> model_vertex, model_normal;
-  Pose model_pose, true_pose;  ///< ground truth of the model frame and of the current frame
-  Intrinsics K;
-};
-
-void preprocess(const DepthFrame& f, const Intrinsics& K, Level (&L)[3]) {
-  Image<float> raw;
-  ref::mm2m_sample(raw, f.depth, Mm2mParams{2, f.units_per_metre});
-  ref::bilateral_filter(L[0].depth, raw, BilateralParams{});
-  for (int l = 1; l < 3; ++l) ref::half_sample(L[l].depth, L[l - 1].depth, HalfSampleParams{});
-  for (int l = 0; l < 3; ++l) {
-    ref::depth2vertex(L[l].vertex, L[l].depth, K.level(l));
-    ref::vertex2normal(L[l].normal, L[l].vertex);
-  }
-}
-
+/// Noisy frame pairs 0/1, 300/301, 600/601 (support/tracking_frames.hpp, as the hw tests use).
 class FastTrackOnRealFrames : public ::testing::Test {
  protected:
-  static void SetUpTestSuite() {
-    io::SyntheticDataset data(synthetic_options(true));
-    pairs_ = new std::vector<FramePair>();
-    for (size_t i : {size_t(0), size_t(300), size_t(600)}) {
-      FramePair p;
-      p.index = i;
-      p.K = data.info().camera.scaled(2.0f);
-      p.model_pose = data.info().ground_truth[i].pose.cast<float>();
-      p.true_pose = data.info().ground_truth[i + 1].pose.cast<float>();
-      Level model[3];
-      preprocess(data.frame(i), p.K, model);
-      preprocess(data.frame(i + 1), p.K, p.level);
-      p.model_vertex = model[0].vertex;
-      p.model_normal = model[0].normal;
-      to_world(p.model_vertex, p.model_normal, p.model_pose.cast<double>());
-      pairs_->push_back(std::move(p));
-    }
+  static const std::vector<TrackFramePair>& pairs() {
+    static const std::vector<TrackFramePair> p = make_track_pairs(true, {0, 300, 600}, 1);
+    return p;
   }
-  static void TearDownTestSuite() {
-    delete pairs_;
-    pairs_ = nullptr;
-  }
-  static const std::vector<FramePair>& pairs() { return *pairs_; }
-
-  /// Poses to track from: the model frame's (the ICP start), the true one, and one 2 cm / 1 degree
-  /// off, so that every code (-4, -5 included) and the thresholds are exercised.
-  static std::vector<Pose> poses(const FramePair& p) {
-    const Eigen::Matrix4d off = translation(0.012, -0.008, 0.014) * rotation(M_PI / 180, {0.3, 1, -0.2});
-    return {p.model_pose, p.true_pose, (off * p.true_pose.cast<double>()).cast<float>()};
-  }
-
-  static std::vector<FramePair>* pairs_;
+  static std::vector<Pose> poses(const TrackFramePair& p) { return p.poses(); }
 };
-std::vector<FramePair>* FastTrackOnRealFrames::pairs_ = nullptr;
 
 /// Sums of |term| per reduce slot, from a track image: the scale of each sum's rounding error.
 std::array<double, 32> magnitudes(const Image<TrackData>& t) {
@@ -150,7 +97,7 @@ void expect_sums_near(const ReduceSums& got, const ReduceSums& want, const std::
 // contracts a multiply-add differently in one schedule (e.g. built with FMA): 1e-6 on e and J
 // (float rounding of values ~1), and 1e-4 of the pixels (8 of 76800) flipping at a threshold.
 TEST_F(FastTrackOnRealFrames, TrackEqualsRefPerPixel) {
-  for (const FramePair& fp : pairs()) {
+  for (const TrackFramePair& fp : pairs()) {
     for (int l = 0; l < 3; ++l) {
       for (const Pose& pose : poses(fp)) {
         Image<TrackData> want, got;
@@ -177,7 +124,7 @@ TEST_F(FastTrackOnRealFrames, TrackEqualsRefPerPixel) {
 // Only the summation order differs from ref (rows summed in two lanes, then rows in order, all in
 // double): the error bound is ~n * 1.1e-16 * sum |terms| (n = 76800: ~1e-11); 1e-9 leaves 100x.
 TEST_F(FastTrackOnRealFrames, FusedSumsMatchRefTrackThenReduce) {
-  for (const FramePair& fp : pairs()) {
+  for (const TrackFramePair& fp : pairs()) {
     for (int l = 0; l < 3; ++l) {
       for (const Pose& pose : poses(fp)) {
         Image<TrackData> t;
@@ -203,7 +150,7 @@ TEST_F(FastTrackOnRealFrames, FusedSumsMatchRefTrackThenReduce) {
 
 // Same bound as the fused sums: fast::reduce only reorders double additions.
 TEST_F(FastTrackOnRealFrames, ReduceMatchesRef) {
-  for (const FramePair& fp : pairs()) {
+  for (const TrackFramePair& fp : pairs()) {
     for (const Pose& pose : poses(fp)) {
       Image<TrackData> t;
       ref::track(t, fp.level[0].vertex, fp.level[0].normal, fp.model_vertex, fp.model_normal, pose, fp.model_pose,
@@ -235,8 +182,8 @@ void with_threads(int n, F fn) {
 // Rows are summed into their own slots and added in row order, so the sums are bit-identical for
 // any thread count (no tolerance).
 TEST_F(FastTrackOnRealFrames, SumsDoNotDependOnThreadCount) {
-  const FramePair& fp = pairs()[1];
-  const Level& L = fp.level[0];
+  const TrackFramePair& fp = pairs()[1];
+  const TrackLevel& L = fp.level[0];
   Image<TrackData> t;
   ref::track(t, L.vertex, L.normal, fp.model_vertex, fp.model_normal, fp.true_pose, fp.model_pose, fp.K, TrackParams{});
   ReduceSums fused[3], reduced[3];
@@ -265,9 +212,9 @@ void pose_distance(const Pose& a, const Pose& b, double& angle_rad, double& dist
 
 /// 10 ICP iterations on level 0 from the model frame's pose, as the pipeline runs them (stopping
 /// when update_pose reports convergence). Returns the iterations run.
-int icp_level0(Schedule s, const FramePair& fp, Pose& pose, ReduceSums& sums) {
+int icp_level0(Schedule s, const TrackFramePair& fp, Pose& pose, ReduceSums& sums) {
   Image<TrackData> scratch;
-  const Level& L = fp.level[0];
+  const TrackLevel& L = fp.level[0];
   for (int it = 0; it < 10; ++it) {
     if (s == Schedule::ref) {
       track(scratch, L.vertex, L.normal, fp.model_vertex, fp.model_normal, pose, fp.model_pose, fp.K, TrackParams{}, s);
@@ -284,7 +231,7 @@ int icp_level0(Schedule s, const FramePair& fp, Pose& pose, ReduceSums& sums) {
 // The fused sums differ from ref's by ~1e-13 relative, so the two ICP runs take (almost) the same
 // steps; 1e-5 m / 1e-5 rad is two orders below the motion between frames and the ICP threshold.
 TEST_F(FastTrackOnRealFrames, IcpConvergesToRefPose) {
-  for (const FramePair& fp : pairs()) {
+  for (const TrackFramePair& fp : pairs()) {
     Pose ref_pose = fp.model_pose, fast_pose = fp.model_pose;
     ReduceSums ref_sums, fast_sums;
     const int ref_it = icp_level0(Schedule::ref, fp, ref_pose, ref_sums);
@@ -309,8 +256,8 @@ TEST_F(FastTrackOnRealFrames, IcpConvergesToRefPose) {
 
 // update_pose and check_pose of the fast schedule are ref's one shared step: identical results.
 TEST_F(FastTrackOnRealFrames, UpdateAndCheckPoseEqualRef) {
-  const FramePair& fp = pairs()[2];
-  const Level& L = fp.level[0];
+  const TrackFramePair& fp = pairs()[2];
+  const TrackLevel& L = fp.level[0];
   ReduceSums sums;
   Image<TrackData> t;
   ref::track(t, L.vertex, L.normal, fp.model_vertex, fp.model_normal, fp.model_pose, fp.model_pose, fp.K,

@@ -23,6 +23,7 @@
 #include "kernels/raycast/raycast_math.hpp"
 #include "kernels/ref.hpp"
 #include "support/compare.hpp"
+#include "support/depth_sequence.hpp"
 #include "support/synthetic_fixture.hpp"
 
 namespace hf::test {
@@ -40,34 +41,11 @@ constexpr float kSize = 8.0f;
 constexpr int kFrames = 5;
 constexpr int kFrameStride = 8;  // frames 0, 8, ..., 32: ~0.3 m of real camera motion
 
-/// Real inputs: the raw (unfiltered, as the pipeline integrates) depth of the noisy synthetic
-/// frames at 320x240, with their ground-truth poses in the volume frame (the dataset's suggested
-/// start, as `hlsfusion run` places it).
-struct Sequence {
-  Intrinsics K;
-  std::vector<Image<float>> depth;
-  std::vector<Pose> pose;
-};
+/// Noisy frames 0, 8, ..., 32 (support/depth_sequence.hpp).
 
-const Sequence& sequence() {
-  static const std::unique_ptr<Sequence> seq = [] {
-    auto s = std::make_unique<Sequence>();
-    io::SyntheticDataset ds(synthetic_options(true));
-    s->K = ds.info().camera.scaled(2.0f);
-    Pose start = Pose::Identity();
-    start.topRightCorner<3, 1>() = *ds.info().suggested_init_pose * kSize;
-    const Eigen::Matrix4d first_inv = ds.info().ground_truth[0].pose.inverse();
-    for (int i = 0; i < kFrames; ++i) {
-      const size_t f = static_cast<size_t>(i) * kFrameStride;
-      const DepthFrame frame = ds.frame(f);
-      Image<float> d;
-      ref::mm2m_sample(d, frame.depth, Mm2mParams{2, frame.units_per_metre});
-      s->depth.push_back(std::move(d));
-      s->pose.push_back(start * (first_inv * ds.info().ground_truth[f].pose).cast<float>());
-    }
-    return s;
-  }();
-  return *seq;
+const DepthSequence& sequence() {
+  static const DepthSequence seq = make_depth_sequence(true, kFrames, kFrameStride, kSize);
+  return seq;
 }
 
 /// ref::integrate of every frame of the sequence.
@@ -139,7 +117,7 @@ size_t unmarked_voxels(const Volume& vol) {
 }
 
 TEST(VolumeFast, IntegrateMatchesRefVoxelForVoxelOverFrames) {
-  const Sequence& seq = sequence();
+  const DepthSequence& seq = sequence();
   Volume by_ref(kRes, kSize), by_fast(kRes, kSize);
   for (int i = 0; i < kFrames; ++i) {
     SCOPED_TRACE("after frame " + std::to_string(i * kFrameStride));
@@ -162,7 +140,7 @@ TEST(VolumeFast, IntegrateMatchesRefVoxelForVoxelOverFrames) {
 }
 
 TEST(VolumeFast, RaycastMatchesRefFromTrackedAndFreshPoses) {
-  const Sequence& seq = sequence();
+  const DepthSequence& seq = sequence();
   const Volume& vol = ref_volume();  // ref-integrated: the fast raycast builds its cache by a rescan
   // A fresh pose 10 cm from the last one (sideways and forward) and turned by 3 degrees, which
   // no frame was integrated from.
@@ -178,7 +156,7 @@ TEST(VolumeFast, RaycastMatchesRefFromTrackedAndFreshPoses) {
 }
 
 TEST(VolumeFast, StaleCacheIsRebuiltAfterRefIntegrate) {
-  const Sequence& seq = sequence();
+  const DepthSequence& seq = sequence();
   // The fast pipeline's state after four frames: fast integrate, fast raycast (cache current).
   Volume vol(kRes, kSize);
   for (int i = 0; i < kFrames - 1; ++i) fast::integrate(vol, seq.depth[i], seq.K, seq.pose[i], {});
@@ -203,7 +181,7 @@ TEST(VolumeFast, StaleCacheIsRebuiltAfterRefIntegrate) {
 }
 
 TEST(VolumeFast, DirectVoxelWritesNeedInvalidateOccupancy) {
-  const Sequence& seq = sequence();
+  const DepthSequence& seq = sequence();
   Volume vol(kRes, kSize);
   fast::integrate(vol, seq.depth[0], seq.K, seq.pose[0], {});
   const Maps before = cast(vol, seq.pose[0], Schedule::fast);
@@ -229,7 +207,7 @@ TEST(VolumeFast, DirectVoxelWritesNeedInvalidateOccupancy) {
 }
 
 TEST(VolumeFast, ResetEmptiesTheCache) {
-  const Sequence& seq = sequence();
+  const DepthSequence& seq = sequence();
   Volume vol(kRes, kSize);
   fast::integrate(vol, seq.depth[0], seq.K, seq.pose[0], {});
   ASSERT_GT(cast(vol, seq.pose[0], Schedule::fast).hits, kW * kH / 2);
@@ -254,7 +232,7 @@ TEST(VolumeFast, OccupancyGridIsSmall) {
 TEST(VolumeFast, OddResolutionsMatchRef) {
   // Bricks that do not tile the volume (resolution 100 = 25 sub-bricks, 12.5 bricks per side),
   // rays that start inside and leave through every face.
-  const Sequence& seq = sequence();
+  const DepthSequence& seq = sequence();
   Volume by_ref(100, 5.0f), by_fast(100, 5.0f);
   Pose p = seq.pose[0];
   p.topRightCorner<3, 1>() -= Eigen::Vector3f(1.5f, 1.5f, 1.2f);  // the room's origin moved into this smaller cube
