@@ -19,20 +19,16 @@
 #include "hlsfusion/kernels.hpp"
 #include "kernels/hw.hpp"
 #include "kernels/ref.hpp"
+#include "kernels/kernel_test_util.hpp"
 #include "support/depth_sequence.hpp"
 #include "support/synthetic_fixture.hpp"
 
 namespace hf::test {
 namespace {
 
-// The march evaluates ref's float position expressions; where the compiler cannot contract
-// a * b + c into an FMA (x86-64 without -mfma, as this project builds) they round identically in
-// both, and the maps differ only by the fixed-point interpolation's rounding.
-#if defined(__x86_64__) && !defined(__FMA__)
-constexpr bool kSameFloat = true;
-#else
-constexpr bool kSameFloat = false;
-#endif
+// The march evaluates ref's float position expressions; where they round alike in both schedules
+// the maps differ only by the fixed-point interpolation's rounding.
+constexpr bool kSameFloat = kFloatExprsRoundAlike;
 
 constexpr int kW = 320, kH = 240;
 constexpr int kRes = 256;

@@ -21,6 +21,16 @@ inline void PrintTo(Schedule s, std::ostream* os) { *os << schedule_name(s); }
 
 namespace hf::test {
 
+/// Whether a float expression rounds the same in every schedule: true where the compiler cannot
+/// contract a * b + c into an FMA (x86-64 without -mfma, as this project builds), so that two
+/// loops evaluating ref's expressions give the same bits; elsewhere a contraction placed
+/// differently may move a last bit.
+#if defined(__x86_64__) && !defined(__FMA__)
+constexpr bool kFloatExprsRoundAlike = true;
+#else
+constexpr bool kFloatExprsRoundAlike = false;
+#endif
+
 /// The schedules the analytic tests run on: every schedule, the hw one C-simulated.
 inline std::vector<Schedule> tested_schedules() { return {Schedule::ref, Schedule::fast, Schedule::hw}; }
 

@@ -29,11 +29,7 @@
 namespace hf::test {
 namespace {
 
-#if defined(__x86_64__) && !defined(__FMA__)
-constexpr bool kExact = true;
-#else
-constexpr bool kExact = false;
-#endif
+constexpr bool kExact = kFloatExprsRoundAlike;
 
 // The thesis configuration: 320x240 compute size (ratio 2), 256^3 voxels over 8 m.
 constexpr int kRes = 256;
