@@ -77,7 +77,8 @@ TEST(RaycastSimd, GradientEqualsVolumeGradientBitForBit) {
   const Field f;
   size_t differ = 0;
   for (const Vec3f& p : probe_points(f)) {
-    const Vec3f a = voxel_gradient(f.vol.voxels.data(), f.vol.resolution, f.inv_voxel, f.vol.voxel_size_m(), p);
+    auto simd = [&f](const Vec3f& q) { return voxel_interp(f.vol.voxels.data(), f.vol.resolution, f.inv_voxel, q); };
+    const Vec3f a = central_gradient(simd, f.vol.voxel_size_m(), p);
     const Vec3f b = f.ref_gradient(p);
     const float as[3] = {a.x, a.y, a.z}, bs[3] = {b.x, b.y, b.z};
     for (int k = 0; k < 3; ++k) differ += !same_bits(as[k], bs[k]) && !(std::isnan(as[k]) && std::isnan(bs[k]));

@@ -262,7 +262,7 @@ void raycast(Image<Vec3f>& vertex, Image<Vec3f>& normal, int width, int height, 
       const float t = raycast_march_skipping(interp, far, origin, dir, t_near, t_far, voxel, 0.75f * p.mu_m);
       if (t < 0) continue;
       vertex(x, y) = origin + dir * t;  // raycast_surface, with the gradient's samples in SIMD
-      surface_normal(voxel_gradient(vox, n, inv_voxel, voxel, vertex(x, y)), normal(x, y));
+      surface_normal(central_gradient(interp, voxel, vertex(x, y)), normal(x, y));
     }
   }
 }

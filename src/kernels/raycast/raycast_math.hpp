@@ -25,11 +25,18 @@ HF_ALWAYS_INLINE float volume_interp(const Fetch& fetch, int n, float inv_voxel,
   return trilinear(c, sx - bx, sy - by, sz - bz);
 }
 
-/// Unnormalised tsdf gradient by central differences of the interpolated field, one voxel apart.
+/// Unnormalised tsdf gradient by central differences, one voxel apart, of the field that
+/// interp(point) samples (volume_interp in ref; the fast schedule passes its SIMD sample).
+template <class Interp>
+inline Vec3f central_gradient(const Interp& interp, float voxel, const Vec3f& p) {
+  auto at = [&](float dx, float dy, float dz) HF_LAMBDA_INLINE { return interp(Vec3f{p.x + dx, p.y + dy, p.z + dz}); };
+  return {at(voxel, 0, 0) - at(-voxel, 0, 0), at(0, voxel, 0) - at(0, -voxel, 0), at(0, 0, voxel) - at(0, 0, -voxel)};
+}
+
+/// central_gradient of the trilinear field over fetch's voxels.
 template <class Fetch>
 inline Vec3f volume_gradient(const Fetch& fetch, int n, float inv_voxel, float voxel, const Vec3f& p) {
-  auto at = [&](float dx, float dy, float dz) { return volume_interp(fetch, n, inv_voxel, Vec3f{p.x + dx, p.y + dy, p.z + dz}); };
-  return {at(voxel, 0, 0) - at(-voxel, 0, 0), at(0, voxel, 0) - at(0, -voxel, 0), at(0, 0, voxel) - at(0, 0, -voxel)};
+  return central_gradient([&](const Vec3f& q) { return volume_interp(fetch, n, inv_voxel, q); }, voxel, p);
 }
 
 /// A hit's normal: normalize(g), left as given (invalid) when the gradient g vanishes.

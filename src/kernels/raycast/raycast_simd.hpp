@@ -1,11 +1,11 @@
 #pragma once
 // The fast raycast's trilinear samples of the packed voxels, with SSE4.1 (x86-64-v2, as this
-// project builds on x86-64): bit for bit volume_interp / volume_gradient over Voxel::tsdf_float,
+// project builds on x86-64): bit for bit volume_interp over Voxel::tsdf_float,
 // with the arithmetic in vector instructions. IEEE mulps/subps/addps/roundps/cvtdq2ps round each
 // lane exactly as mulss/subss/addss/floorf/cvtsi2ss do, and every value below goes through the
 // same operations on the same operands in the same order as in volume_interp and trilinear(), so
 // only the instruction count differs (volume_fast_test.cpp checks the maps bit for bit). Without
-// SSE4.1 the functions are volume_interp / volume_gradient themselves.
+// SSE4.1 the function is volume_interp itself.
 #include <cstddef>
 
 #include "hlsfusion/types.hpp"
@@ -54,15 +54,6 @@ HF_ALWAYS_INLINE float voxel_interp(const Voxel* vox, int n, float inv_voxel, co
 #else
   return volume_interp(fetch, n, inv_voxel, p);
 #endif
-}
-
-/// volume_gradient over the same voxels: six voxel_interp samples one voxel either side. A
-/// sample's y and z are p's own where volume_gradient adds 0 to them: p.y + 0 equals p.y except
-/// for the sign of a zero, which s = q / voxel - 0.5 drops.
-inline Vec3f voxel_gradient(const Voxel* vox, int n, float inv_voxel, float voxel, const Vec3f& p) {
-  auto at = [&](float x, float y, float z) HF_LAMBDA_INLINE { return voxel_interp(vox, n, inv_voxel, Vec3f{x, y, z}); };
-  return {at(p.x + voxel, p.y, p.z) - at(p.x - voxel, p.y, p.z), at(p.x, p.y + voxel, p.z) - at(p.x, p.y - voxel, p.z),
-          at(p.x, p.y, p.z + voxel) - at(p.x, p.y, p.z - voxel)};
 }
 
 }  // namespace hf
