@@ -81,10 +81,24 @@ file(GLOB_RECURSE HF_PIPELINE_SRC CONFIGURE_DEPENDS src/pipeline/*.cpp)
 add_library(hf_pipeline STATIC ${HF_PIPELINE_SRC})
 target_link_libraries(hf_pipeline PUBLIC hf_kernels)
 
+# hf_fpga: the system level (chapter 5 and on): the multi-kernel dataflow architectures built from
+# the kernels' hw designs (src/fpga/arch/), the timed SystemC model of the SoC, the part
+# descriptions (src/fpga/model/). Uses the kernels, never the reverse.
+find_path(HF_SYSTEMC_INCLUDE_DIR systemc PATH_SUFFIXES include)
+find_library(HF_SYSTEMC_LIBRARY systemc)
+if(NOT HF_SYSTEMC_INCLUDE_DIR OR NOT HF_SYSTEMC_LIBRARY)
+  message(FATAL_ERROR "SystemC not found: the timed SoC model (src/fpga) needs it "
+                      "(Debian/Ubuntu: apt-get install libsystemc-dev, or scripts/install_deps.sh)")
+endif()
+file(GLOB_RECURSE HF_FPGA_SRC CONFIGURE_DEPENDS src/fpga/*.cpp)
+add_library(hf_fpga STATIC ${HF_FPGA_SRC})
+target_link_libraries(hf_fpga PUBLIC hf_kernels ${HF_SYSTEMC_LIBRARY} Threads::Threads)
+target_include_directories(hf_fpga SYSTEM PRIVATE ${HF_SYSTEMC_INCLUDE_DIR})
+
 # the CLI
 file(GLOB HF_APP_SRC CONFIGURE_DEPENDS apps/*.cpp)
 add_executable(hlsfusion ${HF_APP_SRC})
-target_link_libraries(hlsfusion PRIVATE hf_pipeline hf_io hf_eval OpenMP::OpenMP_CXX)
+target_link_libraries(hlsfusion PRIVATE hf_pipeline hf_fpga hf_io hf_eval OpenMP::OpenMP_CXX)
 if(CLI11_FOUND)
   target_link_libraries(hlsfusion PRIVATE CLI11::CLI11)
 endif()

@@ -29,14 +29,14 @@ hf_add_test_folder(hw csim hf_kernels hf_io hf_eval)
 # bit-for-bit differential test against SystemC's sc_fixed / sc_int (Debian libsystemc-dev).
 # Only with our headers: against Xilinx's there is nothing of ours to test.
 if(NOT HF_VITIS_INCLUDE)
-  find_path(HF_SYSTEMC_INCLUDE_DIR systemc PATH_SUFFIXES include)
-  find_library(HF_SYSTEMC_LIBRARY systemc)
-  if(NOT HF_SYSTEMC_INCLUDE_DIR OR NOT HF_SYSTEMC_LIBRARY)
-    message(FATAL_ERROR "SystemC not found: the hw_csim differential test needs it "
-                        "(Debian/Ubuntu: apt-get install libsystemc-dev, or scripts/install_deps.sh)")
-  endif()
   hf_add_test_folder(hw_csim csim hf_hw_csim ${HF_SYSTEMC_LIBRARY})
   target_include_directories(test_hw_csim SYSTEM PRIVATE ${HF_SYSTEMC_INCLUDE_DIR})
+endif()
+# fpga: the multi-kernel architectures C-simulated against the per-kernel hw schedule, and the
+# timed SoC model against the thesis's measured figures
+hf_add_test_folder(fpga csim hf_fpga hf_io hf_eval)
+if(TARGET test_fpga)
+  target_include_directories(test_fpga SYSTEM PRIVATE ${HF_SYSTEMC_INCLUDE_DIR})
 endif()
 hf_add_test_folder(io unit hf_io hf_eval)
 hf_add_test_folder(eval unit hf_eval hf_io)
