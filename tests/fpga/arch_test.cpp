@@ -92,7 +92,15 @@ void expect_bit_identical(const Image<uint16_t>& raw, int ratio, int radius, con
 std::vector<Variant> all_variants() { return std::vector<Variant>(std::begin(kVariants), std::end(kVariants)); }
 
 TEST(Architectures, BitIdenticalToPerKernelHwAt640x480Ratio2Radius1) {
+  ASSERT_EQ(sensor_frame().raw.depth.width, 640);
+  ASSERT_EQ(sensor_frame().raw.depth.height, 480);
   expect_bit_identical(sensor_frame().raw.depth, 2, 1, all_variants());
+  // Table 5.1's seven maps at 320x240, 160x120, 80x60: 4 depths and 6 point maps (3 scalars each).
+  fpga::SevenOutputs out;
+  fpga::run_architecture(out, Arch::hls, sensor_frame().raw.depth, params(2, 1));
+  fpga::VerifyCounts c;
+  fpga::compare_outputs(c, out, out);
+  EXPECT_EQ(c.elements, 2u * 76800 + 19200 + 4800 + 6u * (76800 + 19200 + 4800));
 }
 
 TEST(Architectures, BitIdenticalToPerKernelHwAt640x480Ratio2Radius2) {

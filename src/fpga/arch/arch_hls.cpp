@@ -5,6 +5,7 @@
 // or their lanes over 2 x 128-bit or 4 x 64-bit streams (hybrid), which it de-interleaves into the
 // seven outputs.
 #include <stdexcept>
+#include <string>
 #include <vector>
 
 #include <hls_stream.h>
