@@ -3,7 +3,7 @@
 // DATAFLOW region that runs one pyramid level per call, each stage multi-modal by `level` and each
 // appending its output to an ever wider interleaved element, so nothing bypasses a stage:
 //
-//   64-bit words --stage 1--> float --stage 2--> {mm, bf} --stage 3--> {mm, bf, dv} --stage 4--> 256-bit
+//   64-bit words --stage 1--> 2 floats --stage 2--> {mm, bf} --stage 3--> {mm, bf, dv} --stage 4--> 256-bit
 //   stage 1  level 0: mm2m_sample (Map) of the sensor frame; level >= 1: pass-through of the depth
 //   stage 2  ONE shared window: level 0 bilateral_filter (D x D), level >= 1 half_sample (2 x 2)
 //   stage 3  depth2vertex (Map)
@@ -81,13 +81,25 @@ inline int arch_out_cols(int level, int in_cols, int ratio_log2) { return level 
 
 // ---- stage 1: mm2m_sample (level 0) or pass-through (level >= 1), Map ----------------------------
 
-/// One pixel out per iteration, one input word per `per_word` iterations. Level 0: of each kept
-/// row (y % ratio == 0) the pixels x % ratio == 0 pass, 4 / ratio per word (ratio >= 4: at most
-/// one, ratio 8: every other word); other rows are read and dropped. Level >= 1: both floats of
-/// every word pass. Row padding (x >= the row's pixels) is dropped.
-template <int MAX_ROWS, int MAX_COLS>
-void arch_stage1_mm2m(hls::stream<arch_in_t>& in, hls::stream<float>& out, int level, int in_rows, int in_cols,
-                      int ratio_log2, float units_per_metre) {
+/// Two consecutive pixels of a depth row (stage 1 -> stage 2, 64 bits): one input word per cycle
+/// gives up to two kept pixels (level 0 at ratio 2: lanes 0 and 2; ratio 1: half a word; level
+/// >= 1: the word's two floats), which a one-float stream could not take in one cycle. A row of
+/// odd width ends in a half pair (b = 0).
+struct ArchPixelPair {
+  float a;
+  float b;
+};
+
+/// Pairs per row of `cols` pixels.
+inline int arch_pairs(int cols) { return (cols + 1) / 2; }
+
+/// One input word per iteration (two at ratio 1, where a word holds four kept pixels). Level 0: of
+/// each kept row (y % ratio == 0) the pixels x % ratio == 0 pass (mm2m_pixel), other rows are read
+/// and dropped; level >= 1: both floats of every word pass. Row padding is dropped. Kept pixels
+/// leave as pairs: every iteration at ratio 1, 2 and level >= 1, every 2nd / 4th word at ratio 4 / 8.
+template <int MAX_ROWS, int MAX_WORDS>
+void arch_stage1_mm2m(hls::stream<arch_in_t>& in, hls::stream<ArchPixelPair>& out, int level, int in_rows,
+                      int in_cols, int ratio_log2, float units_per_metre) {
   const bool sensor = level == 0;
   const int lg = sensor ? ratio_log2 : 0;
   const int ratio = 1 << lg;
@@ -95,37 +107,62 @@ void arch_stage1_mm2m(hls::stream<arch_in_t>& in, hls::stream<float>& out, int l
   const int lanes = sensor ? kArchSensorLanes : kArchDepthLanes;
   const int out_rows = arch_depth_rows(level, in_rows, ratio_log2);
   const int out_cols = arch_depth_cols(level, in_cols, ratio_log2);
-  // log2 of the iterations per word on a kept row: 4, 2, 1, 1 at ratio 1, 2, 4, 8; 2 at level >= 1.
-  const int kept_log2 = sensor ? (lg >= 2 ? 0 : 2 - lg) : 1;
+  const bool two = !sensor || lg <= 1;  // two candidate pixels per iteration (else one)
 s1_rows:
   for (int y = 0; y < in_rows; ++y) {
     // clang-format off
 #pragma HLS LOOP_TRIPCOUNT min=1 max=MAX_ROWS
     // clang-format on
     const bool keep = (y & (ratio - 1)) == 0 && (y >> lg) < out_rows;
-    const int per_log2 = keep ? kept_log2 : 0;
+    const int per_log2 = keep && sensor && lg == 0 ? 1 : 0;  // ratio 1: a word in two halves
     arch_in_t word = 0;
-  s1_pixels:
+    float held = 0.0f;
+  s1_words:
     for (int t = 0; t < (words << per_log2); ++t) {
       // clang-format off
-#pragma HLS LOOP_TRIPCOUNT min=1 max=MAX_COLS
+#pragma HLS LOOP_TRIPCOUNT min=1 max=2*MAX_WORDS
 #pragma HLS PIPELINE II=1
       // clang-format on
       const int w = t >> per_log2;
-      const int sub = t & ((1 << per_log2) - 1);
+      const int sub = t & per_log2;
       if (sub == 0) word = in.read();
       if (!keep) continue;
-      const int lane = sub << lg;
-      const int x = w * lanes + lane;
-      if ((x & (ratio - 1)) != 0 || (x >> lg) >= out_cols) continue;
-      float d;
-      if (sensor) {
-        const ap_uint<16> raw = hw::get_lane<16>(word, lane);
-        d = mm2m_pixel<float>(static_cast<unsigned short>(raw.to_uint()), units_per_metre);
-      } else {
-        d = hw::get_float_lane(word, lane);
+      // The iteration's candidate lanes: (2 sub, 2 sub + 1) at ratio 1, (0, 2) at ratio 2, (0, 1)
+      // at level >= 1, (0) at ratio 4 and 8.
+      const int lane0 = sensor && lg == 0 ? 2 * sub : 0;
+      const int lane1 = sensor ? lane0 + (lg == 0 ? 1 : 2) : 1;
+      const int x0 = w * lanes + lane0, x1 = w * lanes + lane1;
+      const bool v0 = (x0 & (ratio - 1)) == 0 && (x0 >> lg) < out_cols;
+      const bool v1 = two && (x1 >> lg) < out_cols;
+      float p[2];
+    s1_pes:
+      for (int k = 0; k < 2; ++k) {
+        // clang-format off
+#pragma HLS LOOP_TRIPCOUNT min=2 max=2
+#pragma HLS UNROLL
+        // clang-format on
+        const int lane = k == 0 ? lane0 : lane1;
+        if (sensor) {
+          const ap_uint<16> raw = hw::get_lane<16>(word, lane);
+          p[k] = mm2m_pixel<float>(static_cast<unsigned short>(raw.to_uint()), units_per_metre);
+        } else {
+          p[k] = hw::get_float_lane(word, lane & 1);
+        }
       }
-      out.write(d);
+      if (!v0) continue;
+      const int ox = x0 >> lg;  // even whenever there are two candidates
+      ArchPixelPair pair;
+      if ((ox & 1) == 1) {
+        pair.a = held;
+        pair.b = p[0];
+        out.write(pair);
+      } else if (v1 || ox == out_cols - 1) {
+        pair.a = p[0];
+        pair.b = v1 ? p[1] : 0.0f;
+        out.write(pair);
+      } else {
+        held = p[0];
+      }
     }
   }
 }
@@ -194,7 +231,7 @@ arch_bf_spatial:
 /// a pixel. Level >= 1: no extra rows or columns; on odd rows and columns the bottom-right 2 x 2
 /// is a half_sample block, written as {0, half_sample}.
 template <int D, int MAX_ROWS, int MAX_COLS>
-void arch_stage2_window(hls::stream<float>& in, hls::stream<ArchDepthPair>& out, int level, int in_rows, int in_cols,
+void arch_stage2_window(hls::stream<ArchPixelPair>& in, hls::stream<ArchDepthPair>& out, int level, int in_rows, int in_cols,
                         int ratio_log2, float gaussian_delta, float e_delta_m, float hs_e_delta_m) {
   const int R = D / 2;
   const bool bf = level == 0;
@@ -206,6 +243,7 @@ void arch_stage2_window(hls::stream<float>& in, hls::stream<ArchDepthPair>& out,
   const hw::hs_depth_t hs_e_delta = hs_e_delta_m;
   hw::LineBuffer<float, D - 1, MAX_COLS> lines;
   hw::Window<float, D, D> win;
+  ArchPixelPair pair = {0.0f, 0.0f};
 s2_rows:
   for (int y = 0; y < rows + extra; ++y) {
     // clang-format off
@@ -219,7 +257,8 @@ s2_rows:
       // clang-format on
       float column[D];
       if (x < cols) {
-        const float p = y < rows ? in.read() : lines.getval(D - 2, x);
+        if (y < rows && (x & 1) == 0) pair = in.read();  // a pair every other pixel
+        const float p = y < rows ? ((x & 1) == 0 ? pair.a : pair.b) : lines.getval(D - 2, x);
         float above[D - 1];
         lines.get_column(above, x);
       s2_column:
@@ -390,6 +429,12 @@ split4_elems:
 
 // ---- the dataflow region ---------------------------------------------------------------------
 
+/// s1's depth (pairs): at ratio 2 stage 1 writes a kept row's pairs at one per cycle and then reads
+/// a dropped row, while stage 2 takes one pixel per cycle; a quarter row of slack (80 pairs at 640
+/// columns) lets stage 1 run a dropped row while stage 2 finishes the kept one, so level 0 runs at
+/// the input DMA's one word per cycle instead of 1.5 cycles per word.
+constexpr int kArchS1Depth = kArchMaxCols / 4;
+
 /// Listing 5.1: in -> stage 1 -> s1 -> stage 2 -> s2 -> stage 3 -> s3 -> stage 4 -> out.
 /// Inlined into each top, whose DATAFLOW region it becomes.
 template <int D>
@@ -399,10 +444,13 @@ void arch_dataflow(hls::stream<arch_in_t>& in, hls::stream<arch_elem_t>& out, in
   // clang-format off
 #pragma HLS INLINE
   // clang-format on
-  hls::stream<float> s1("arch_mm2m");
+  hls::stream<ArchPixelPair> s1("arch_mm2m");
   hls::stream<ArchDepthPair> s2("arch_bf_hs");
   hls::stream<ArchPointElem> s3("arch_dv");
-  arch_stage1_mm2m<kArchMaxRows, kArchMaxCols>(in, s1, level, in_rows, in_cols, ratio_log2, units_per_metre);
+  // clang-format off
+#pragma HLS STREAM variable=s1 depth=kArchS1Depth
+  // clang-format on
+  arch_stage1_mm2m<kArchMaxRows, kArchMaxInWords>(in, s1, level, in_rows, in_cols, ratio_log2, units_per_metre);
   arch_stage2_window<D, kArchMaxRows, kArchMaxCols>(s1, s2, level, in_rows, in_cols, ratio_log2, gaussian_delta,
                                                     e_delta_m, hs_e_delta_m);
   arch_stage3_depth2vertex<kArchMaxRows, kArchMaxCols>(s2, s3, level, in_rows, in_cols, ratio_log2, fx, fy, cx, cy);
