@@ -22,7 +22,8 @@ std::vector<fs::path> arch_synthesizable_sources() {
   for (const auto& e : fs::directory_iterator(fs::path(HF_SOURCE_DIR) / "src/fpga/arch")) {
     const std::string name = e.path().filename().string();
     const bool top = name.find("_top.") != std::string::npos;
-    if (e.is_regular_file() && (top || name == "arch_stages.hpp" || name == "arch_element.hpp")) files.push_back(e.path());
+    if (e.is_regular_file() && (top || name == "arch_stages.hpp" || name == "arch_element.hpp"))
+      files.push_back(e.path());
   }
   return files;
 }
@@ -34,7 +35,8 @@ TEST(ArchHlsRules, HoldInEverySynthesizableArchitectureSource) {
     std::ifstream in(f);
     std::stringstream s;
     s << in.rdbuf();
-    for (const HlsViolation& v : check_hls_rules(s.str())) ADD_FAILURE() << f.string() << ":" << v.line << ": " << v.rule;
+    for (const HlsViolation& v : check_hls_rules(s.str()))
+      ADD_FAILURE() << f.string() << ":" << v.line << ": " << v.rule;
   }
 }
 

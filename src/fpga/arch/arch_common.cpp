@@ -125,7 +125,8 @@ void run_architecture(SevenOutputs& out, Arch a, const Image<uint16_t>& raw, con
     case Arch::block: detail::run_block(out, raw, p); break;
     case Arch::hls: detail::run_hls(out, raw, p, 1); break;
     case Arch::hybrid: detail::run_hls(out, raw, p, p.hybrid_ports); break;
-    default: throw std::invalid_argument("run_architecture: unknown architecture " + std::to_string(static_cast<int>(a)));
+    default:
+      throw std::invalid_argument("run_architecture: unknown architecture " + std::to_string(static_cast<int>(a)));
   }
   detail::shape_outputs(out, detail::level_sizes(raw, p));
 }

@@ -73,11 +73,19 @@ inline int arch_in_words(int level, int in_cols) {
                     : (in_cols + kArchDepthLanes - 1) / kArchDepthLanes;
 }
 /// Stage 1's output (= stage 2's input): level 0 the sampled size, level >= 1 the input's.
-inline int arch_depth_rows(int level, int in_rows, int ratio_log2) { return level == 0 ? in_rows >> ratio_log2 : in_rows; }
-inline int arch_depth_cols(int level, int in_cols, int ratio_log2) { return level == 0 ? in_cols >> ratio_log2 : in_cols; }
+inline int arch_depth_rows(int level, int in_rows, int ratio_log2) {
+  return level == 0 ? in_rows >> ratio_log2 : in_rows;
+}
+inline int arch_depth_cols(int level, int in_cols, int ratio_log2) {
+  return level == 0 ? in_cols >> ratio_log2 : in_cols;
+}
 /// The level's output (stage 2 .. 4): level 0 the sampled size, level >= 1 half the input's.
-inline int arch_out_rows(int level, int in_rows, int ratio_log2) { return level == 0 ? in_rows >> ratio_log2 : in_rows / 2; }
-inline int arch_out_cols(int level, int in_cols, int ratio_log2) { return level == 0 ? in_cols >> ratio_log2 : in_cols / 2; }
+inline int arch_out_rows(int level, int in_rows, int ratio_log2) {
+  return level == 0 ? in_rows >> ratio_log2 : in_rows / 2;
+}
+inline int arch_out_cols(int level, int in_cols, int ratio_log2) {
+  return level == 0 ? in_cols >> ratio_log2 : in_cols / 2;
+}
 
 // ---- stage 1: mm2m_sample (level 0) or pass-through (level >= 1), Map ----------------------------
 
@@ -231,8 +239,8 @@ arch_bf_spatial:
 /// a pixel. Level >= 1: no extra rows or columns; on odd rows and columns the bottom-right 2 x 2
 /// is a half_sample block, written as {0, half_sample}.
 template <int D, int MAX_ROWS, int MAX_COLS>
-void arch_stage2_window(hls::stream<ArchPixelPair>& in, hls::stream<ArchDepthPair>& out, int level, int in_rows, int in_cols,
-                        int ratio_log2, float gaussian_delta, float e_delta_m, float hs_e_delta_m) {
+void arch_stage2_window(hls::stream<ArchPixelPair>& in, hls::stream<ArchDepthPair>& out, int level, int in_rows,
+                        int in_cols, int ratio_log2, float gaussian_delta, float e_delta_m, float hs_e_delta_m) {
   const int R = D / 2;
   const bool bf = level == 0;
   const int rows = arch_depth_rows(level, in_rows, ratio_log2), cols = arch_depth_cols(level, in_cols, ratio_log2);

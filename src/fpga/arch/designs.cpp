@@ -30,7 +30,8 @@ const std::vector<BdBlock>& block_design_blocks() {
   using B = BdBlockId;
   using K = BdKind;
   static const std::vector<BdBlock> b = {
-      {B::dma0_mm2s, "dma0_mm2s", K::dma_mm2s, kBdAllLevels, "AXI DMA 0, MM2S: sensor frame (L0) / depth of the level above (L1, L2)"},
+      {B::dma0_mm2s, "dma0_mm2s", K::dma_mm2s, kBdAllLevels,
+       "AXI DMA 0, MM2S: sensor frame (L0) / depth of the level above (L1, L2)"},
       {B::switch_in, "switch_in", K::axis_switch, kBdAllLevels, "AXI4-Stream Switch 1:2, M00 at L0, M01 at L1, L2"},
       {B::mm2m_sample, "mm2m_sample", K::hls_kernel, kBdLevel0, "mm2m_sample_ip"},
       {B::bcast_mm, "bcast_mm", K::axis_broadcast, kBdLevel0, "AXI4-Stream Broadcaster 1:2"},
