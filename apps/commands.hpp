@@ -82,4 +82,19 @@ void add_kernels_command(CLI::App& app, KernelsOptions& o);
 Config kernels_config(const KernelsOptions& o, const io::DatasetInfo& info);
 int kernels_command(const KernelsOptions& o, const CLI::App& sub);
 
+struct FpgaOptions {
+  SourceOptions source;    ///< --verify: the frames the architectures are C-simulated on
+  std::string arch = "all";  ///< coexistence, block, hls, hybrid, or all
+  std::string part = "zynq7020";
+  double clock_mhz = 0;    ///< 0: the part's
+  std::string bilateral = "3x3";
+  int hybrid_ports = 2;
+  int frames = 10;         ///< frames simulated back to back (and, with --verify, C-simulated)
+  int ratio = 2;
+  bool verify = false;
+  std::string json, gantt;
+};
+void add_fpga_command(CLI::App& app, FpgaOptions& o);
+int fpga_command(const FpgaOptions& o, const CLI::App& sub);
+
 }  // namespace hf::cli

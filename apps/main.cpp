@@ -54,6 +54,11 @@ int main(int argc, char** argv) {
       app.add_subcommand("kernels", "hw (HLS C-simulation) kernels against ref: --accuracy per kernel, --end-to-end in the SLAM loop");
   add_kernels_command(*kernels_cmd, kern);
 
+  FpgaOptions fpga;
+  CLI::App* fpga_cmd = app.add_subcommand(
+      "fpga", "The chapter-5 architectures on a timed SoC model: II, latency, FPS, bottleneck (--verify: C-simulated)");
+  add_fpga_command(*fpga_cmd, fpga);
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -71,6 +76,7 @@ int main(int argc, char** argv) {
     if (*table_cmd) return table_command(tab);
     if (*bench_cmd) return bench_command(bench);
     if (*kernels_cmd) return kernels_command(kern, *kernels_cmd);
+    if (*fpga_cmd) return fpga_command(fpga, *fpga_cmd);
   } catch (const UsageError& e) {
     std::fprintf(stderr, "hlsfusion: %s\n", e.what());
     return 2;

@@ -1,6 +1,7 @@
 #pragma once
-// Files a person looks at: PLY meshes, shaded renders, a top-view trajectory plot.
+// Files a person looks at: PLY meshes, shaded renders, a top-view trajectory plot, a Gantt chart.
 #include <string>
+#include <vector>
 
 #include "eval/mesh.hpp"
 #include "io/png.hpp"
@@ -22,5 +23,19 @@ Image<Rgb8> shade(const Image<Vec3f>& vertex, const Image<Vec3f>& normal, const 
 /// aligned into the same frame) camera positions, with axes, a metre grid and a legend.
 Image<Rgb8> plot_trajectories_top(const Trajectory& estimate, const Trajectory& gt_aligned, int width = 800,
                                   int height = 800);
+
+/// One bar of a Gantt chart: `row` names its line, `group` picks its colour (e.g. the pyramid
+/// level), `label` is drawn inside when it fits. Times in any unit, the same for all bars.
+struct GanttBar {
+  std::string row;
+  std::string label;
+  int group = 0;
+  double start = 0, end = 0;
+};
+
+/// A Gantt chart: one line per distinct row (in order of first appearance), time on x from
+/// t0 to t1 with a labelled axis in `unit`, a legend naming the groups (`group_names`[g]), a title.
+Image<Rgb8> plot_gantt(const std::vector<GanttBar>& bars, const std::vector<std::string>& group_names,
+                       const std::string& title, const std::string& unit, double t0, double t1, int width = 1400);
 
 }  // namespace hf::io

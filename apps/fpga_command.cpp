@@ -1,0 +1,128 @@
+// `hlsfusion fpga`: the chapter-5 architectures on the timed SoC model (src/fpga/model), and
+// with --verify their C-simulation against the per-kernel hw schedule on real frames.
+#include <cstdio>
+#include <iostream>
+#include <vector>
+
+#include "cli_common.hpp"
+#include "commands.hpp"
+#include "fpga/arch/architectures.hpp"
+#include "fpga/model/part.hpp"
+#include "fpga/model/soc_model.hpp"
+#include "fpga_report.hpp"
+#include "hlsfusion/types.hpp"
+#include "source.hpp"
+
+namespace hf::cli {
+
+void add_fpga_command(CLI::App& app, FpgaOptions& o) {
+  add_source_options(app, o.source);
+  app.add_option("--arch", o.arch, "coexistence, block, hls, hybrid, or all")->capture_default_str();
+  app.add_option("--part", o.part, "zynq7020 (ZedBoard, the thesis's) or zu9eg (ZCU102)")->capture_default_str();
+  app.add_option("--clock-mhz", o.clock_mhz, "Fabric clock (default: the part's: 100 zynq7020, 300 zu9eg)");
+  app.add_option("--bilateral", o.bilateral, "Bilateral window, 3x3 (when all five share a chip) or 5x5")
+      ->capture_default_str();
+  app.add_option("--hybrid-ports", o.hybrid_ports, "hybrid: DMAs / ports for the 256-bit element (2 or 4)")
+      ->capture_default_str();
+  app.add_option("--frames", o.frames, "Frames simulated back to back (and C-simulated with --verify)")
+      ->capture_default_str();
+  app.add_option("--ratio", o.ratio, "mm2m_sample's ratio, sensor / compute size (1, 2, 4, 8)")->capture_default_str();
+  app.add_flag("--verify", o.verify,
+               "C-simulate each architecture on --synthetic or --dataset frames against the per-kernel hw schedule");
+  app.add_option("--json", o.json, "Write the figures as JSON");
+  app.add_option("--gantt", o.gantt, "Draw the schedule of the first three frames as a PNG (one --arch)");
+}
+
+namespace {
+
+std::vector<fpga::Arch> archs_of(const std::string& name) {
+  if (name == "all") return {fpga::Arch::coexistence, fpga::Arch::block, fpga::Arch::hls, fpga::Arch::hybrid};
+  return {fpga::parse_arch(name)};
+}
+
+int bilateral_radius_of(const std::string& s) {
+  if (s == "3x3") return 1;
+  if (s == "5x5") return 2;
+  throw UsageError("--bilateral must be 3x3 or 5x5 (got '" + s + "')");
+}
+
+/// --verify: each frame through every architecture and through the per-kernel hw schedule.
+std::vector<fpga::VerifyCounts> verify(const FpgaOptions& o, const std::vector<fpga::Arch>& archs,
+                                       fpga::ModelOptions& mo) {
+  auto data = open_source(o.source);
+  const io::DatasetInfo& info = data->info();
+  mo.sensor_width = info.width;
+  mo.sensor_height = info.height;
+  const size_t frames = std::min<size_t>(static_cast<size_t>(o.frames), data->size());
+  std::vector<fpga::VerifyCounts> counts(archs.size());
+  Progress progress(frames, true);
+  for (size_t i = 0; i < frames; ++i) {
+    const DepthFrame frame = data->frame(i);
+    fpga::PreprocessParams p;
+    p.mm2m.ratio = o.ratio;
+    p.mm2m.units_per_metre = frame.units_per_metre;
+    p.bilateral.radius = mo.bilateral_radius;
+    p.K = info.camera.scaled(static_cast<float>(o.ratio));
+    p.hybrid_ports = o.hybrid_ports;
+    fpga::SevenOutputs reference, out;
+    fpga::run_per_kernel_hw(reference, frame.depth, p);
+    for (size_t a = 0; a < archs.size(); ++a) {
+      fpga::run_architecture(out, archs[a], frame.depth, p);
+      fpga::compare_outputs(counts[a], out, reference);
+    }
+    progress.update(i + 1, "frames C-simulated");
+  }
+  progress.finish();
+  return counts;
+}
+
+}  // namespace
+
+int fpga_command(const FpgaOptions& o, const CLI::App& sub) {
+  const std::vector<fpga::Arch> archs = archs_of(o.arch);
+  fpga::part_by_name(o.part);  // an unknown part is a usage error before anything runs
+  if (!o.gantt.empty() && archs.size() != 1) throw UsageError("--gantt draws one architecture: give --arch NAME");
+  if (o.frames < 3) throw UsageError("--frames must be at least 3 (the steady state is frames 1 .. N-2)");
+  if (!o.verify && (o.source.synthetic || !o.source.dataset.empty()))
+    throw UsageError("--synthetic / --dataset are the frames of --verify: add --verify");
+  (void)sub;
+  fpga::ModelOptions mo;
+  mo.part = o.part;
+  mo.clock_mhz = o.clock_mhz;
+  mo.bilateral_radius = bilateral_radius_of(o.bilateral);
+  mo.frames = o.frames;
+  mo.ratio = o.ratio;
+  mo.hybrid_ports = o.hybrid_ports;
+
+  std::vector<fpga::VerifyCounts> checked;
+  if (o.verify) checked = verify(o, archs, mo);
+
+  nlohmann::json all = nlohmann::json::array();
+  int failures = 0;
+  for (size_t a = 0; a < archs.size(); ++a) {
+    mo.arch = archs[a];
+    const fpga::ModelResult r = fpga::simulate(mo);
+    std::string text = fpga_text_report(mo, r);
+    nlohmann::json j = fpga_json(mo, r);
+    if (o.verify) {
+      const fpga::VerifyCounts& c = checked[a];
+      j["verify"] = {{"frames", c.frames}, {"elements", c.elements}, {"mismatches", c.mismatches}};
+      char line[160];
+      std::snprintf(line, sizeof line, "  verify: %d frames, %llu elements, %llu mismatches against the per-kernel hw schedule\n",
+                    c.frames, static_cast<unsigned long long>(c.elements), static_cast<unsigned long long>(c.mismatches));
+      text += line;
+      if (c.mismatches != 0) ++failures;
+    }
+    std::cout << text << "\n";
+    all.push_back(j);
+    if (!o.gantt.empty()) write_fpga_gantt(o.gantt, r, std::min(3, o.frames));
+  }
+  if (!o.json.empty()) write_json(o.json, archs.size() == 1 ? all[0] : nlohmann::json{{"architectures", all}});
+  if (failures) {
+    std::fprintf(stderr, "hlsfusion fpga: %d architecture(s) differ from the per-kernel hw schedule\n", failures);
+    return 1;
+  }
+  return 0;
+}
+
+}  // namespace hf::cli

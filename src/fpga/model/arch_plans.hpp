@@ -1,0 +1,56 @@
+#pragma once
+// The architectures as the PS sees them (private to src/fpga/model): per frame, a list of
+// accelerator calls in the order the PS issues them (figures 5.6 and 5.13), each call a small
+// graph of timed blocks (DMAs, kernels, broadcasts, width converters) joined by FIFOs. The
+// kernels' timing comes from their hw designs (design_timing.hpp); the part only says how many
+// ports there are and how wide.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "fpga/model/part.hpp"
+#include "fpga/model/soc_model.hpp"
+#include "fpga/model/soc_sim.hpp"
+
+namespace hf {
+namespace fpga {
+
+struct DmaPlan {
+  std::string unit;  ///< Gantt row, e.g. "DMA2 write"
+  bool write = false;
+  int port = 0;
+  int64_t bytes = 0;
+  int elem_bits = 32;  ///< the DMA's stream width: one element per cycle on the stream side
+  int fifo = 0;        ///< index into CallPlan::fifo_capacity
+};
+
+struct BlockPlan {
+  std::string unit;  ///< Gantt row, e.g. "depth2vertex" or "stage 2 (window)"
+  sim::KernelSpec spec;
+  int in_fifo = -1;  ///< -1: none
+  std::vector<int> out_fifos;
+};
+
+struct CallPlan {
+  std::string unit;  ///< the accelerator it occupies (calls on one unit run one at a time, in order)
+  std::string task;  ///< "depth2vertex L1"
+  int level = 0;
+  std::vector<int> deps;  ///< calls of the same frame that must have finished
+  std::vector<int64_t> fifo_capacity;
+  std::vector<DmaPlan> dmas;
+  std::vector<BlockPlan> blocks;
+};
+
+struct ArchPlan {
+  std::vector<CallPlan> calls;  ///< one frame, in issue order
+  /// Coexistence: frames overlap, each accelerator working on a different frame (figure 5.6b).
+  /// The chained architectures run the frame as one indivisible sequence of level calls.
+  bool frame_pipelined = false;
+};
+
+/// The frame's calls of architecture o.arch on `part` (sizes from o). Unsupported sizes or
+/// options: std::invalid_argument naming the option.
+ArchPlan plan_architecture(const ModelOptions& o, const Part& part);
+
+}  // namespace fpga
+}  // namespace hf
