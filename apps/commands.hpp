@@ -89,7 +89,8 @@ struct FpgaOptions {
   double clock_mhz = 0;    ///< 0: the part's
   std::string bilateral = "3x3";
   int hybrid_ports = 2;
-  int frames = 10;         ///< frames simulated back to back (and, with --verify, C-simulated)
+  int frames = 10;         ///< frames simulated back to back by the timed model
+  int verify_frames = 3;   ///< --verify: frames C-simulated
   int ratio = 2;
   bool verify = false;
   std::string json, gantt;

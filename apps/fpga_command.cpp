@@ -24,8 +24,9 @@ void add_fpga_command(CLI::App& app, FpgaOptions& o) {
       ->capture_default_str();
   app.add_option("--hybrid-ports", o.hybrid_ports, "hybrid: DMAs / ports for the 256-bit element (2 or 4)")
       ->capture_default_str();
-  app.add_option("--frames", o.frames, "Frames simulated back to back (and C-simulated with --verify)")
+  app.add_option("--frames", o.frames, "Frames the timed model runs back to back (steady state: 1 .. N-2)")
       ->capture_default_str();
+  app.add_option("--verify-frames", o.verify_frames, "--verify: frames C-simulated")->capture_default_str();
   app.add_option("--ratio", o.ratio, "mm2m_sample's ratio, sensor / compute size (1, 2, 4, 8)")->capture_default_str();
   app.add_flag("--verify", o.verify,
                "C-simulate each architecture on --synthetic or --dataset frames against the per-kernel hw schedule");
@@ -53,7 +54,7 @@ std::vector<fpga::VerifyCounts> verify(const FpgaOptions& o, const std::vector<f
   const io::DatasetInfo& info = data->info();
   mo.sensor_width = info.width;
   mo.sensor_height = info.height;
-  const size_t frames = std::min<size_t>(static_cast<size_t>(o.frames), data->size());
+  const size_t frames = std::min<size_t>(static_cast<size_t>(o.verify_frames), data->size());
   std::vector<fpga::VerifyCounts> counts(archs.size());
   Progress progress(frames, true);
   for (size_t i = 0; i < frames; ++i) {
@@ -83,6 +84,7 @@ int fpga_command(const FpgaOptions& o, const CLI::App& sub) {
   fpga::part_by_name(o.part);  // an unknown part is a usage error before anything runs
   if (!o.gantt.empty() && archs.size() != 1) throw UsageError("--gantt draws one architecture: give --arch NAME");
   if (o.frames < 3) throw UsageError("--frames must be at least 3 (the steady state is frames 1 .. N-2)");
+  if (o.verify_frames < 1) throw UsageError("--verify-frames must be positive");
   if (!o.verify && (o.source.synthetic || !o.source.dataset.empty()))
     throw UsageError("--synthetic / --dataset are the frames of --verify: add --verify");
   (void)sub;

@@ -263,3 +263,43 @@ TEST_F(Cli, KernelsEndToEndWritesTheContractJson) {
   EXPECT_FALSE(j.contains("mm2m_sample"));  // only the kernels asked for
   EXPECT_EQ(hlsfusion("kernels --end-to-end --synthetic --kernels check_pose --frames 8").status, 2);
 }
+
+// `hlsfusion fpga`: the timed SoC model's report, JSON keys, Gantt chart and --verify.
+TEST_F(Cli, FpgaReportsTheModelBesideTheThesis) {
+  const Result r = hlsfusion("fpga --arch hls --frames 4 --json " + path("f.json") + " --gantt " + path("g.png"));
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("thesis  4.13 ms"), std::string::npos) << r.output;
+  std::ifstream in(path("f.json"));
+  const nlohmann::json j = nlohmann::json::parse(in);
+  for (const char* key : {"arch", "part", "initiation_interval_ms", "iteration_latency_ms", "fps", "bottleneck", "kernels"})
+    EXPECT_TRUE(j.contains(key)) << key;
+  EXPECT_EQ(j["arch"], "hls");
+  for (const auto& k : j["kernels"])
+    for (const char* key : {"name", "isolated_ms", "start_ms", "end_ms"}) EXPECT_TRUE(k.contains(key)) << key;
+  EXPECT_GT(fs::file_size(path("g.png")), 1000u);
+}
+
+TEST_F(Cli, FpgaVerifiesTheArchitecturesOnRealFrames) {
+  const Result r = hlsfusion("fpga --arch all --frames 3 --verify --synthetic --verify-frames 1 --trajectory " +
+                             trajectory() + " --json " + path("v.json"));
+  ASSERT_EQ(r.status, 0) << r.output;
+  std::ifstream in(path("v.json"));
+  const nlohmann::json j = nlohmann::json::parse(in);
+  ASSERT_EQ(j["architectures"].size(), 4u);
+  for (const auto& a : j["architectures"]) {
+    EXPECT_EQ(a["verify"]["frames"], 1) << a["arch"];
+    // Table 5.1 at 640x480: 4 depth maps (76800 + 76800 + 19200 + 4800) and 3 x 2 point maps of 3 floats.
+    EXPECT_EQ(a["verify"]["elements"], 177600 + 3 * 2 * 100800) << a["arch"];
+    EXPECT_EQ(a["verify"]["mismatches"], 0) << a["arch"];
+  }
+}
+
+TEST_F(Cli, FpgaRejectsUnknownNamesAsUsageErrors) {
+  EXPECT_EQ(hlsfusion("fpga --arch systolic").status, 2);
+  const Result r = hlsfusion("fpga --part virtex2");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.output.find("zynq7020"), std::string::npos) << r.output;
+  EXPECT_EQ(hlsfusion("fpga --bilateral 7x7").status, 2);
+  EXPECT_EQ(hlsfusion("fpga --arch all --gantt " + path("g.png")).status, 2);
+  EXPECT_EQ(hlsfusion("fpga --synthetic").status, 2);  // frames without --verify
+}

@@ -174,9 +174,12 @@ class Run {
       while (std::count(finished.begin(), finished.end(), 1) < static_cast<long>(n)) sc_core::wait(done);
       r.end_ns = soc_.now_ns();
       r.done = true;
-      sim::Activity* whole = record(c.unit, c, f);
-      whole->start_ns = r.start_ns;
-      whole->end_ns = r.end_ns;
+      // The call as a whole, unless its one block already carries the unit's name (coexistence).
+      if (std::none_of(c.blocks.begin(), c.blocks.end(), [&](const BlockPlan& b) { return b.unit == c.unit; })) {
+        sim::Activity* whole = record(c.unit, c, f);
+        whole->start_ns = r.start_ns;
+        whole->end_ns = r.end_ns;
+      }
       if (f == std::max(1, frames_ - 2) && frame_done(f)) snapshot(snap_end_);
       changed_.notify(sc_core::SC_ZERO_TIME);
     });
@@ -300,7 +303,7 @@ std::string find_bottleneck(const ArchPlan& plan, const Part& part, double cycle
 
 ModelResult simulate(const ModelOptions& o) {
   const Part& part = part_by_name(o.part);
-  const double clock = o.clock_mhz > 0 ? o.clock_mhz : part.clock_mhz;
+  const double clock = o.clock_mhz == 0 ? part.clock_mhz : o.clock_mhz;
   if (!(clock > 0 && clock <= 1000))
     throw std::invalid_argument("fpga model: --clock-mhz " + std::to_string(o.clock_mhz) + " is not in (0, 1000]");
   if (o.frames < 3 || o.frames > 1000)
