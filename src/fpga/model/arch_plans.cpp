@@ -4,9 +4,11 @@
 // widths are the designs' stream widths.
 #include "fpga/model/arch_plans.hpp"
 
+#include <map>
 #include <stdexcept>
 #include <string>
 
+#include "fpga/arch/designs.hpp"
 #include "fpga/model/design_timing.hpp"
 
 namespace hf {
@@ -62,8 +64,8 @@ struct CallBuilder {
   void dma(const std::string& unit, bool write, int port, int64_t bytes, int elem_bits, int f) {
     c.dmas.push_back({unit, write, port, bytes, elem_bits, f});
   }
-  void block(const std::string& unit, const sim::KernelSpec& k, int in, std::vector<int> outs) {
-    c.blocks.push_back({unit, k, in, std::move(outs)});
+  void block(const std::string& unit, const sim::KernelSpec& k, int in, std::vector<int> outs, bool kernel = true) {
+    c.blocks.push_back({unit, k, in, std::move(outs), kernel});
   }
 };
 
@@ -71,101 +73,141 @@ std::string level_task(const char* kernel, int level) { return std::string(kerne
 std::string dma_name(int port, bool write) { return "DMA" + std::to_string(port) + (write ? " write" : " read"); }
 
 /// Coexistence (thesis 5.3, figure 5.4): the five per-kernel tops, each with its own DMA pair on
-/// its own port, called by the PS per level in the order of figure 5.6a.
+/// its own port, called by the PS per level in the order of figure 5.6a (the schedule the
+/// C-simulation runs, src/fpga/arch/designs.cpp).
 ArchPlan coexistence(const Pyramid& p, int radius, const Part& part) {
-  enum Unit { kMm2m, kBilateral, kHalf, kD2v, kV2n };
-  const char* names[] = {"mm2m_sample", "bilateral_filter", "half_sample", "depth2vertex", "vertex2normal"};
   ArchPlan a;
   a.frame_pipelined = true;
-  auto call = [&](Unit u, int level, std::vector<int> deps, int64_t in_bytes, int in_bits, const sim::KernelSpec& k,
-                  int64_t out_bytes, int out_bits) {
-    const int port = u % part.ports;
+  std::map<std::pair<CoexKernel, int>, int> call_of;  // (kernel, level) -> call index
+  auto dep = [&](CoexKernel k, int level) { return std::vector<int>{call_of.at({k, level})}; };
+  for (const CoexTask& t : coexistence_schedule()) {
+    if (t.level >= p.levels) continue;
+    const int l = t.level;
+    const int64_t px = int64_t(p.w[l]) * p.h[l];
+    std::vector<int> deps;
+    int64_t in_bytes = 0, out_bytes = 0;
+    int in_bits = 0, out_bits = 0;
+    sim::KernelSpec k;
+    switch (t.kernel) {
+      case CoexKernel::mm2m_sample:
+        k = timing::mm2m_sample(p.sensor_w, p.sensor_h, p.ratio);
+        in_bytes = int64_t(p.sensor_h) * ceil_div(p.sensor_w, 8) * 16, in_bits = kRawWordBits;
+        out_bytes = k.out_elems * 16, out_bits = kDepthWordBits;
+        break;
+      case CoexKernel::bilateral_filter:
+        k = timing::bilateral_filter(p.w[0], p.h[0], radius);
+        deps = dep(CoexKernel::mm2m_sample, 0);
+        in_bytes = out_bytes = px * 4, in_bits = out_bits = kDepthBits;
+        break;
+      case CoexKernel::half_sample:
+        k = timing::half_sample(p.w[l - 1], p.h[l - 1]);
+        deps = l == 1 ? dep(CoexKernel::bilateral_filter, 0) : dep(CoexKernel::half_sample, l - 1);
+        in_bytes = int64_t(p.h[l - 1]) * ceil_div(p.w[l - 1], 4) * 16, in_bits = kDepthWordBits;
+        out_bytes = k.out_elems * 8, out_bits = kHalfOutWordBits;
+        break;
+      case CoexKernel::depth2vertex:
+        k = timing::depth2vertex(p.w[l], p.h[l]);
+        deps = l == 0 ? dep(CoexKernel::bilateral_filter, 0) : dep(CoexKernel::half_sample, l);
+        in_bytes = px * 4, in_bits = kDepthBits, out_bytes = px * 16, out_bits = kPointBits;
+        break;
+      case CoexKernel::vertex2normal:
+        k = timing::vertex2normal(p.w[l], p.h[l]);
+        deps = dep(CoexKernel::depth2vertex, l);
+        in_bytes = out_bytes = px * 16, in_bits = out_bits = kPointBits;
+        break;
+    }
+    const std::string name = coex_kernel_name(t.kernel);
+    const int port = static_cast<int>(t.kernel) % part.ports;
     CallBuilder b;
-    b.c.unit = names[u];
-    b.c.task = level_task(names[u], level);
-    b.c.level = level;
-    b.c.deps = std::move(deps);
+    b.c.unit = name;
+    b.c.task = level_task(name.c_str(), l);
+    b.c.level = l;
+    b.c.deps = deps;
     const int fin = b.fifo(), fout = b.fifo();
-    b.dma(std::string(names[u]) + " DMA read", false, port, in_bytes, in_bits, fin);
-    b.block(names[u], k, fin, {fout});
-    b.dma(std::string(names[u]) + " DMA write", true, port, out_bytes, out_bits, fout);
+    b.dma(name + " DMA read", false, port, in_bytes, in_bits, fin);
+    b.block(name, k, fin, {fout});
+    b.dma(name + " DMA write", true, port, out_bytes, out_bits, fout);
+    call_of[{t.kernel, l}] = static_cast<int>(a.calls.size());
     a.calls.push_back(b.c);
-    return static_cast<int>(a.calls.size()) - 1;
-  };
-  const int64_t raw_bytes = int64_t(p.sensor_h) * ceil_div(p.sensor_w, 8) * 16;
-  const sim::KernelSpec mm = timing::mm2m_sample(p.sensor_w, p.sensor_h, p.ratio);
-  const int c_mm = call(kMm2m, 0, {}, raw_bytes, kRawWordBits, mm, mm.out_elems * 16, kDepthWordBits);
-  const int64_t depth0 = int64_t(p.w[0]) * p.h[0] * 4;
-  const int c_bf = call(kBilateral, 0, {c_mm}, depth0, kDepthBits, timing::bilateral_filter(p.w[0], p.h[0], radius),
-                        depth0, kDepthBits);
-  int depth_src[3] = {c_bf, -1, -1};  // the call that produced each level's depth
-  int vertex_src[3] = {-1, -1, -1};
-  // Figure 5.6a's order: half_sample L1 and depth2vertex L0 both wait for the bilateral filter.
-  for (int l = 1; l < p.levels; ++l) {
-    const sim::KernelSpec hs = timing::half_sample(p.w[l - 1], p.h[l - 1]);
-    const int64_t in_bytes = int64_t(p.h[l - 1]) * ceil_div(p.w[l - 1], 4) * 16;
-    depth_src[l] = call(kHalf, l, {depth_src[l - 1]}, in_bytes, kDepthWordBits, hs, hs.out_elems * 8, kHalfOutWordBits);
-  }
-  for (int l = 0; l < p.levels; ++l) {
-    const int64_t px = int64_t(p.w[l]) * p.h[l];
-    vertex_src[l] = call(kD2v, l, {depth_src[l]}, px * 4, kDepthBits, timing::depth2vertex(p.w[l], p.h[l]), px * 16,
-                         kPointBits);
-  }
-  for (int l = 0; l < p.levels; ++l) {
-    const int64_t px = int64_t(p.w[l]) * p.h[l];
-    call(kV2n, l, {vertex_src[l]}, px * 16, kPointBits, timing::vertex2normal(p.w[l], p.h[l]), px * 16, kPointBits);
   }
   return a;
 }
 
-/// Block-level dataflow (thesis figure 5.12, as src/fpga/arch/designs.cpp lays it out): one chain
-/// of AXI-Stream IPs per level call; stream switches pick mm2m_sample -> bilateral_filter (level
-/// 0) or half_sample (levels >= 1); broadcasts send every result DRAM must keep to a one-way DMA,
-/// through width converters to 128-bit beats. DMA i sits on port i (modulo the part's ports):
-/// DMA0 reads the input and writes mm2m's output, DMA1 the filtered depth, DMA2 the half-sampled
-/// depth, DMA3 the vertices, DMA4 the normals.
+/// The timed block of a block-design IP core at level l (its input: `in` elements).
+sim::KernelSpec block_design_timing(const BdBlock& blk, const Pyramid& p, int l, int radius, int64_t in, int in_bits,
+                                    int out_bits) {
+  const int64_t px = int64_t(p.w[l]) * p.h[l];
+  switch (blk.kind) {
+    case BdKind::hls_kernel:
+      switch (blk.id) {
+        case BdBlockId::mm2m_sample: return timing::mm2m_sample(p.sensor_w, p.sensor_h, p.ratio);
+        case BdBlockId::bilateral_filter: return timing::bilateral_filter(p.w[0], p.h[0], radius);
+        case BdBlockId::half_sample: return timing::half_sample(p.w[l - 1], p.h[l - 1]);
+        case BdBlockId::depth2vertex: return timing::depth2vertex(p.w[l], p.h[l]);
+        case BdBlockId::vertex2normal: return timing::vertex2normal(p.w[l], p.h[l]);
+        default: break;
+      }
+      break;
+    case BdKind::width_converter:
+      // Rows stay padded to whole wide beats: unpacking yields the level's pixels, packing
+      // h x ceil(w / floats-per-beat) beats.
+      return timing::width_converter(blk.name, in, out_bits < in_bits ? px : int64_t(p.h[l]) * ceil_div(p.w[l], out_bits / 32));
+    case BdKind::axis_switch:
+    case BdKind::axis_broadcast: return timing::broadcast(blk.name, in);
+    default: break;
+  }
+  throw std::logic_error(std::string("fpga model: no timing for block ") + blk.name);
+}
+
+/// Block-level dataflow (thesis figure 5.12): the block design of src/fpga/arch/designs.cpp, the
+/// same table the C-simulation executes, one call per level over the blocks on that level's
+/// path. DMA n sits on port n (modulo the part's ports).
 ArchPlan block_level(const Pyramid& p, int radius, const Part& part) {
   ArchPlan a;
-  auto port_of = [&](int dma) { return dma % part.ports; };
   for (int l = 0; l < p.levels; ++l) {
     CallBuilder b;
     b.c.unit = "block design";
     b.c.task = "levels L" + std::to_string(l);
     b.c.level = l;
     if (l > 0) b.c.deps = {l - 1};
-    const int64_t px = int64_t(p.w[l]) * p.h[l];
-    const int64_t depth_words = int64_t(p.h[l]) * ceil_div(p.w[l], 4);  // 4 floats per 128-bit beat
-    const int f_in = b.fifo(), f_depth = b.fifo(), f_depth_dram = b.fifo(), f_depth_pack = b.fifo();
-    const int depth_dma = l == 0 ? 1 : 2;
-    if (l == 0) {
-      const sim::KernelSpec mm = timing::mm2m_sample(p.sensor_w, p.sensor_h, p.ratio);
-      b.dma(dma_name(0, false), false, port_of(0), int64_t(p.sensor_h) * ceil_div(p.sensor_w, 8) * 16, kRawWordBits,
-            f_in);
-      const int f_mm = b.fifo(), f_mm_dram = b.fifo(), f_mm_next = b.fifo(), f_bf_in = b.fifo();
-      b.block("mm2m_sample", mm, f_in, {f_mm});
-      b.block("broadcast mm2m", timing::broadcast("broadcast", mm.out_elems), f_mm, {f_mm_dram, f_mm_next});
-      b.dma(dma_name(0, true), true, port_of(0), mm.out_elems * 16, kDepthWordBits, f_mm_dram);
-      b.block("width 128->32", timing::width_converter("width converter", mm.out_elems, px), f_mm_next, {f_bf_in});
-      b.block("bilateral_filter", timing::bilateral_filter(p.w[0], p.h[0], radius), f_bf_in, {f_depth});
-    } else {
-      const sim::KernelSpec hs = timing::half_sample(p.w[l - 1], p.h[l - 1]);
-      b.dma(dma_name(0, false), false, port_of(0), int64_t(p.h[l - 1]) * ceil_div(p.w[l - 1], 4) * 16,
-            kDepthWordBits, f_in);
-      const int f_hs = b.fifo();
-      b.block("half_sample", hs, f_in, {f_hs});
-      b.block("width 64->32", timing::width_converter("width converter", hs.out_elems, px), f_hs, {f_depth});
+    const unsigned bit = 1u << l;
+    std::vector<const BdLink*> links;
+    std::vector<int64_t> count;  // elements each link carries at this level
+    for (const BdLink& k : block_design_links())
+      if (k.levels & bit) {
+        links.push_back(&k);
+        count.push_back(-1);
+        b.fifo();
+      }
+    auto link_index = [&](const char* block, bool as_source) {
+      std::vector<int> ids;
+      for (size_t i = 0; i < links.size(); ++i)
+        if (std::string(as_source ? links[i]->from : links[i]->to) == block) ids.push_back(static_cast<int>(i));
+      return ids;
+    };
+    for (const BdBlock& blk : block_design_blocks()) {
+      if (!(blk.levels & bit)) continue;
+      const std::vector<int> ins = link_index(blk.name, false), outs = link_index(blk.name, true);
+      const std::string dma = std::string(blk.name).substr(0, 4);  // "dma0" .. "dma4"
+      if (blk.kind == BdKind::dma_mm2s) {
+        const int64_t words = l == 0 ? int64_t(p.sensor_h) * ceil_div(p.sensor_w, 8)
+                                     : int64_t(p.h[l - 1]) * ceil_div(p.w[l - 1], 4);
+        count[outs.at(0)] = words;
+        b.dma(blk.name, false, (dma[3] - '0') % part.ports, words * links[outs[0]]->bits / 8, links[outs[0]]->bits,
+              outs[0]);
+        continue;
+      }
+      const int in = ins.at(0);
+      if (count[in] < 0) throw std::logic_error(std::string("fpga model: block design out of order at ") + blk.name);
+      if (blk.kind == BdKind::dma_s2mm) {
+        b.dma(blk.name, true, (dma[3] - '0') % part.ports, count[in] * links[in]->bits / 8, links[in]->bits, in);
+        continue;
+      }
+      const sim::KernelSpec k =
+          block_design_timing(blk, p, l, radius, count[in], links[in]->bits, outs.empty() ? 0 : links[outs[0]]->bits);
+      for (int o : outs) count[o] = k.out_elems;
+      b.block(blk.name, k, in, outs, blk.kind == BdKind::hls_kernel);
     }
-    const int f_d2v_in = b.fifo(), f_vertex = b.fifo(), f_vertex_dram = b.fifo(), f_v2n_in = b.fifo(),
-              f_normal = b.fifo();
-    b.block("broadcast depth", timing::broadcast("broadcast", px), f_depth, {f_depth_dram, f_d2v_in});
-    b.block("width 32->128", timing::width_converter("width converter", px, depth_words), f_depth_dram,
-            {f_depth_pack});
-    b.dma(dma_name(depth_dma, true), true, port_of(depth_dma), depth_words * 16, kDepthWordBits, f_depth_pack);
-    b.block("depth2vertex", timing::depth2vertex(p.w[l], p.h[l]), f_d2v_in, {f_vertex});
-    b.block("broadcast vertex", timing::broadcast("broadcast", px), f_vertex, {f_vertex_dram, f_v2n_in});
-    b.dma(dma_name(3, true), true, port_of(3), px * 16, kPointBits, f_vertex_dram);
-    b.block("vertex2normal", timing::vertex2normal(p.w[l], p.h[l]), f_v2n_in, {f_normal});
-    b.dma(dma_name(4, true), true, port_of(4), px * 16, kPointBits, f_normal);
     a.calls.push_back(b.c);
   }
   return a;

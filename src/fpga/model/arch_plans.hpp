@@ -29,6 +29,7 @@ struct BlockPlan {
   sim::KernelSpec spec;
   int in_fifo = -1;  ///< -1: none
   std::vector<int> out_fifos;
+  bool kernel = true;  ///< a kernel (or stage) of the design, not stream infrastructure (switch, broadcast, converter)
 };
 
 struct CallPlan {

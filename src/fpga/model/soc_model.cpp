@@ -379,7 +379,7 @@ ModelResult simulate(const ModelOptions& o) {
   for (size_t i = 0; i < plan.calls.size(); ++i) {
     const CallPlan& c = plan.calls[i];
     for (const BlockPlan& bp : c.blocks) {
-      if (bp.unit.rfind("broadcast", 0) == 0 || bp.unit.rfind("width", 0) == 0) continue;
+      if (!bp.kernel) continue;
       const std::string name = plan.frame_pipelined ? c.unit : bp.unit;
       KernelTiming& k = entry(name);
       k.hls_estimate_ms += static_cast<double>(bp.spec.iterations) / bp.spec.iters_per_cycle * 1000.0 / clock * 1e-6;
