@@ -93,7 +93,8 @@ struct FpgaOptions {
   int verify_frames = 3;   ///< --verify: frames C-simulated
   int ratio = 2;
   bool verify = false;
-  std::string json, gantt;
+  std::string json, gantt, markdown;
+  std::vector<std::string> part_parameters;  ///< "NAME=VALUE": what-if changes to the part
 };
 void add_fpga_command(CLI::App& app, FpgaOptions& o);
 int fpga_command(const FpgaOptions& o, const CLI::App& sub);

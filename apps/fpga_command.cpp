@@ -1,6 +1,7 @@
 // `hlsfusion fpga`: the chapter-5 architectures on the timed SoC model (src/fpga/model), and
 // with --verify their C-simulation against the per-kernel hw schedule on real frames.
 #include <cstdio>
+#include <fstream>
 #include <iostream>
 #include <vector>
 
@@ -17,8 +18,11 @@ namespace hf::cli {
 
 void add_fpga_command(CLI::App& app, FpgaOptions& o) {
   add_source_options(app, o.source);
-  app.add_option("--arch", o.arch, "coexistence, block, hls, hybrid, or all")->capture_default_str();
+  app.add_option("--arch", o.arch, "coexistence, block, hls, hybrid, or all (the hybrid with 2 and 4 ports)")
+      ->capture_default_str();
   app.add_option("--part", o.part, "zynq7020 (ZedBoard, the thesis's) or zu9eg (ZCU102)")->capture_default_str();
+  app.add_option("--part-param", o.part_parameters,
+                 "What if: NAME=VALUE changes one part parameter (e.g. ddr.mixed=0.65, dma_outstanding=2); repeatable");
   app.add_option("--clock-mhz", o.clock_mhz, "Fabric clock (default: the part's: 100 zynq7020, 300 zu9eg)");
   app.add_option("--bilateral", o.bilateral, "Bilateral window, 3x3 (when all five share a chip) or 5x5")
       ->capture_default_str();
@@ -32,13 +36,23 @@ void add_fpga_command(CLI::App& app, FpgaOptions& o) {
                "C-simulate each architecture on --synthetic or --dataset frames against the per-kernel hw schedule");
   app.add_option("--json", o.json, "Write the figures as JSON");
   app.add_option("--gantt", o.gantt, "Draw the schedule of the first three frames as a PNG (one --arch)");
+  app.add_option("--markdown", o.markdown, "Write the model-vs-thesis tables as Markdown (docs/fpga_results.md)");
 }
 
 namespace {
 
-std::vector<fpga::Arch> archs_of(const std::string& name) {
-  if (name == "all") return {fpga::Arch::coexistence, fpga::Arch::block, fpga::Arch::hls, fpga::Arch::hybrid};
-  return {fpga::parse_arch(name)};
+/// One architecture to model: the hybrid comes with its port count.
+struct Variant {
+  fpga::Arch arch;
+  int hybrid_ports;
+};
+
+/// --arch NAME, or all: the thesis's three and the hybrid with 2 and 4 ports.
+std::vector<Variant> variants_of(const FpgaOptions& o) {
+  if (o.arch == "all")
+    return {{fpga::Arch::coexistence, 2}, {fpga::Arch::block, 2}, {fpga::Arch::hls, 2}, {fpga::Arch::hybrid, 2},
+            {fpga::Arch::hybrid, 4}};
+  return {{fpga::parse_arch(o.arch), o.hybrid_ports}};
 }
 
 int bilateral_radius_of(const std::string& s) {
@@ -47,15 +61,15 @@ int bilateral_radius_of(const std::string& s) {
   throw UsageError("--bilateral must be 3x3 or 5x5 (got '" + s + "')");
 }
 
-/// --verify: each frame through every architecture and through the per-kernel hw schedule.
-std::vector<fpga::VerifyCounts> verify(const FpgaOptions& o, const std::vector<fpga::Arch>& archs,
+/// --verify: each frame through every variant and through the per-kernel hw schedule.
+std::vector<fpga::VerifyCounts> verify(const FpgaOptions& o, const std::vector<Variant>& variants,
                                        fpga::ModelOptions& mo) {
   auto data = open_source(o.source);
   const io::DatasetInfo& info = data->info();
   mo.sensor_width = info.width;
   mo.sensor_height = info.height;
   const size_t frames = std::min<size_t>(static_cast<size_t>(o.verify_frames), data->size());
-  std::vector<fpga::VerifyCounts> counts(archs.size());
+  std::vector<fpga::VerifyCounts> counts(variants.size());
   Progress progress(frames, true);
   for (size_t i = 0; i < frames; ++i) {
     const DepthFrame frame = data->frame(i);
@@ -64,12 +78,12 @@ std::vector<fpga::VerifyCounts> verify(const FpgaOptions& o, const std::vector<f
     p.mm2m.units_per_metre = frame.units_per_metre;
     p.bilateral.radius = mo.bilateral_radius;
     p.K = info.camera.scaled(static_cast<float>(o.ratio));
-    p.hybrid_ports = o.hybrid_ports;
     fpga::SevenOutputs reference, out;
     fpga::run_per_kernel_hw(reference, frame.depth, p);
-    for (size_t a = 0; a < archs.size(); ++a) {
-      fpga::run_architecture(out, archs[a], frame.depth, p);
-      fpga::compare_outputs(counts[a], out, reference);
+    for (size_t v = 0; v < variants.size(); ++v) {
+      p.hybrid_ports = variants[v].hybrid_ports;
+      fpga::run_architecture(out, variants[v].arch, frame.depth, p);
+      fpga::compare_outputs(counts[v], out, reference);
     }
     progress.update(i + 1, "frames C-simulated");
   }
@@ -80,46 +94,62 @@ std::vector<fpga::VerifyCounts> verify(const FpgaOptions& o, const std::vector<f
 }  // namespace
 
 int fpga_command(const FpgaOptions& o, const CLI::App& sub) {
-  const std::vector<fpga::Arch> archs = archs_of(o.arch);
+  (void)sub;
+  const std::vector<Variant> variants = variants_of(o);
   fpga::part_by_name(o.part);  // an unknown part is a usage error before anything runs
-  if (!o.gantt.empty() && archs.size() != 1) throw UsageError("--gantt draws one architecture: give --arch NAME");
+  if (!o.gantt.empty() && variants.size() != 1) throw UsageError("--gantt draws one architecture: give --arch NAME");
   if (o.frames < 3) throw UsageError("--frames must be at least 3 (the steady state is frames 1 .. N-2)");
   if (o.verify_frames < 1) throw UsageError("--verify-frames must be positive");
   if (!o.verify && (o.source.synthetic || !o.source.dataset.empty()))
     throw UsageError("--synthetic / --dataset are the frames of --verify: add --verify");
-  (void)sub;
   fpga::ModelOptions mo;
   mo.part = o.part;
   mo.clock_mhz = o.clock_mhz;
   mo.bilateral_radius = bilateral_radius_of(o.bilateral);
   mo.frames = o.frames;
   mo.ratio = o.ratio;
-  mo.hybrid_ports = o.hybrid_ports;
+  for (const std::string& kv : o.part_parameters) {
+    const size_t eq = kv.find('=');
+    if (eq == std::string::npos) throw UsageError("--part-param wants NAME=VALUE (got '" + kv + "')");
+    mo.part_parameters.push_back({kv.substr(0, eq), parse_numbers(kv.substr(eq + 1), 1, "--part-param " + kv)[0]});
+  }
+  {  // a bad name or value is a usage error before anything runs
+    fpga::Part check = fpga::part_by_name(o.part);
+    for (const auto& [name, value] : mo.part_parameters) check = fpga::with_parameter(check, name, value);
+  }
 
   std::vector<fpga::VerifyCounts> checked;
-  if (o.verify) checked = verify(o, archs, mo);
+  if (o.verify) checked = verify(o, variants, mo);
 
   nlohmann::json all = nlohmann::json::array();
+  std::vector<std::pair<fpga::ModelOptions, fpga::ModelResult>> results;
   int failures = 0;
-  for (size_t a = 0; a < archs.size(); ++a) {
-    mo.arch = archs[a];
+  for (size_t v = 0; v < variants.size(); ++v) {
+    mo.arch = variants[v].arch;
+    mo.hybrid_ports = variants[v].hybrid_ports;
     const fpga::ModelResult r = fpga::simulate(mo);
     std::string text = fpga_text_report(mo, r);
     nlohmann::json j = fpga_json(mo, r);
     if (o.verify) {
-      const fpga::VerifyCounts& c = checked[a];
+      const fpga::VerifyCounts& c = checked[v];
       j["verify"] = {{"frames", c.frames}, {"elements", c.elements}, {"mismatches", c.mismatches}};
       char line[160];
-      std::snprintf(line, sizeof line, "  verify: %d frames, %llu elements, %llu mismatches against the per-kernel hw schedule\n",
-                    c.frames, static_cast<unsigned long long>(c.elements), static_cast<unsigned long long>(c.mismatches));
+      std::snprintf(line, sizeof line,
+                    "  verify: %d frames, %llu elements, %llu mismatches against the per-kernel hw schedule\n", c.frames,
+                    static_cast<unsigned long long>(c.elements), static_cast<unsigned long long>(c.mismatches));
       text += line;
       if (c.mismatches != 0) ++failures;
     }
     std::cout << text << "\n";
     all.push_back(j);
+    results.push_back({mo, r});
     if (!o.gantt.empty()) write_fpga_gantt(o.gantt, r, std::min(3, o.frames));
   }
-  if (!o.json.empty()) write_json(o.json, archs.size() == 1 ? all[0] : nlohmann::json{{"architectures", all}});
+  if (!o.json.empty()) write_json(o.json, variants.size() == 1 ? all[0] : nlohmann::json{{"architectures", all}});
+  if (!o.markdown.empty()) {
+    std::ofstream out(o.markdown);
+    if (!(out << fpga_markdown(results, checked))) throw InputError(o.markdown + ": cannot write");
+  }
   if (failures) {
     std::fprintf(stderr, "hlsfusion fpga: %d architecture(s) differ from the per-kernel hw schedule\n", failures);
     return 1;

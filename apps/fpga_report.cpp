@@ -33,7 +33,7 @@ std::string fpga_text_report(const fpga::ModelOptions& o, const fpga::ModelResul
   using namespace fpga;
   const bool thesis = thesis_setup(o, r.clock_mhz);
   const thesis::ArchFigure* t54 = thesis ? thesis::table54(o.arch) : nullptr;
-  const Part& part = part_by_name(o.part);
+  const Part& part = r.part_description;
   std::ostringstream s;
   s << "== " << r.arch << (o.arch == Arch::hybrid ? " (" + std::to_string(o.hybrid_ports) + " ports)" : "") << " on "
     << part.name << " (" << part.device << ") at " << r.clock_mhz << " MHz; " << o.sensor_width << "x"
@@ -121,9 +121,49 @@ nlohmann::json fpga_json(const fpga::ModelOptions& o, const fpga::ModelResult& r
     }
     if (!t.empty()) j["thesis"] = t;
   }
-  const Part& part = part_by_name(o.part);
-  for (const auto& [name, source] : part.sources) j["part_sources"][name] = source;
+  for (const auto& [name, source] : r.part_description.sources) j["part_sources"][name] = source;
   return j;
+}
+
+std::string fpga_markdown(const std::vector<std::pair<fpga::ModelOptions, fpga::ModelResult>>& runs,
+                          const std::vector<fpga::VerifyCounts>& verified) {
+  using namespace fpga;
+  std::ostringstream s;
+  s << "| architecture | part | clock [MHz] | II [ms] | thesis II [ms] | diff | latency [ms] | thesis latency [ms] | "
+       "diff | FPS | thesis FPS | bottleneck |"
+    << (verified.empty() ? "" : " verified elements | mismatches |") << "\n";
+  s << "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|" << (verified.empty() ? "" : "---:|---:|") << "\n";
+  const std::pair<ModelOptions, ModelResult>* coexistence = nullptr;
+  for (size_t i = 0; i < runs.size(); ++i) {
+    const ModelOptions& o = runs[i].first;
+    const ModelResult& r = runs[i].second;
+    if (o.arch == Arch::coexistence) coexistence = &runs[i];
+    const thesis::ArchFigure* t = thesis_setup(o, r.clock_mhz) ? thesis::table54(o.arch) : nullptr;
+    const std::string name = o.arch == Arch::hybrid ? "hybrid, " + std::to_string(o.hybrid_ports) + " ports" : r.arch;
+    s << "| " << name << " | " << r.part << " | " << fmt("%.0f", r.clock_mhz) << " | "
+      << fmt("%.3f", r.initiation_interval_ms) << " | " << (t ? fmt("%.2f", t->ii_ms) : "-") << " | "
+      << (t ? diff(r.initiation_interval_ms, t->ii_ms) : "-") << " | " << fmt("%.3f", r.iteration_latency_ms) << " | "
+      << (t ? fmt("%.2f", t->latency_ms) : "-") << " | " << (t ? diff(r.iteration_latency_ms, t->latency_ms) : "-")
+      << " | " << fmt("%.0f", r.fps) << " | " << (t ? fmt("%.0f", t->fps) : "-") << " | " << r.bottleneck << " |";
+    if (!verified.empty())
+      s << " " << verified[i].elements << " | " << verified[i].mismatches << " |";
+    s << "\n";
+  }
+  if (coexistence && thesis_setup(coexistence->first, coexistence->second.clock_mhz)) {
+    const ModelResult& r = coexistence->second;
+    s << "\nCoexistence, each accelerator alone (table 5.2) and one frame alone (figure 5.6a):\n\n";
+    s << "| kernel | isolated [ms] | thesis actual [ms] | diff | HLS estimate [ms] | thesis HLS report [ms] |\n";
+    s << "|---|---:|---:|---:|---:|---:|\n";
+    for (const KernelTiming& k : r.kernels)
+      if (const thesis::KernelFigure* t = thesis::table52(k.name))
+        s << "| " << k.name << " | " << fmt("%.3f", k.isolated_ms) << " | " << fmt("%.2f", t->actual_ms) << " | "
+          << diff(k.isolated_ms, t->actual_ms) << " | " << fmt("%.3f", k.hls_estimate_ms) << " | "
+          << fmt("%.2f", t->hls_report_ms) << " |\n";
+    s << "| one frame (figure 5.6a) | " << fmt("%.3f", r.single_frame_latency_ms) << " | "
+      << fmt("%.2f", thesis::kSingleFrameMeasuredMs) << " | " << diff(r.single_frame_latency_ms, thesis::kSingleFrameMeasuredMs)
+      << " | " << fmt("%.3f", r.theory_latency_ms) << " | " << fmt("%.2f", thesis::kSingleFrameTheoryMs) << " |\n";
+  }
+  return s.str();
 }
 
 void write_fpga_gantt(const std::string& path, const fpga::ModelResult& r, int frames) {

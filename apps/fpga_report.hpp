@@ -3,6 +3,8 @@
 // text, the same as JSON, and the schedule as a Gantt chart.
 #include <nlohmann/json.hpp>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "fpga/arch/architectures.hpp"
 #include "fpga/model/soc_model.hpp"
@@ -19,6 +21,11 @@ std::string fpga_text_report(const fpga::ModelOptions& o, const fpga::ModelResul
 /// The JSON of one architecture: arch, part, initiation_interval_ms, iteration_latency_ms, fps,
 /// bottleneck, kernels [{name, isolated_ms, start_ms, end_ms, ...}], utilisation, thesis figures.
 nlohmann::json fpga_json(const fpga::ModelOptions& o, const fpga::ModelResult& r);
+
+/// Markdown tables of the models run (and their --verify counts, when given): table 5.4 with the
+/// thesis's figures beside the model's, and table 5.2 for coexistence.
+std::string fpga_markdown(const std::vector<std::pair<fpga::ModelOptions, fpga::ModelResult>>& runs,
+                          const std::vector<fpga::VerifyCounts>& verified);
 
 /// The schedule of the first `frames` frames as a PNG: a row per accelerator / stage and DMA.
 void write_fpga_gantt(const std::string& path, const fpga::ModelResult& r, int frames);

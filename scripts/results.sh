@@ -161,4 +161,5 @@ awk -v tf="$table" '
   !skip { print }' README.md > README.md.new && mv README.md.new README.md
 rm -f "$table"
 echo "results: wrote docs/RESULTS.md and the README table" >&2
+scripts/fpga_results.sh
 cat docs/RESULTS.md

@@ -18,7 +18,7 @@ Part zynq7020() {
   p.ddr_peak_mb_s = 4264;
   p.ddr = {0.97, 0.92, 0.90, 0.87, 0.75};
   p.burst_bytes = 128;
-  p.dma_outstanding = 4;
+  p.dma_outstanding = 6;
   p.ddr_latency_ns = 150;
   p.call_overhead_us = 5;
   p.budget = {280, 220, 106400, 53200};
@@ -32,7 +32,8 @@ Part zynq7020() {
       {"ddr.mixed", "UG585 22.3.2: the controller is designed for ~75 % maximum efficiency; its 79 % random "
                     "read+write test 'is not worst case'. Used for a burst that turns the bus around"},
       {"burst_bytes", "AXI DMA default: bursts of 16 beats of 64 bits"},
-      {"dma_outstanding", "estimate: bursts an AXI DMA channel keeps in flight"},
+      {"dma_outstanding", "PG022 (AXI DataMover, the AXI DMA's engine): its store-and-forward buffer allows up to six "
+                          "outstanding requests on MM2S; taken for S2MM too"},
       {"ddr_latency_ns", "estimate: HP port to DRAM and back beyond the controller's own time (~15 cycles at 100 MHz)"},
       {"call_overhead_us", "estimate, not measured in the thesis: the PS writes a call's AXI-Lite and DMA "
                            "registers over the GP port (~16 accesses of ~0.2 us) and takes its completion interrupt"},
@@ -73,6 +74,39 @@ Part zu9eg() {
 }
 
 }  // namespace
+
+Part with_parameter(Part p, const std::string& name, double v) {
+  auto positive = [&](double lo, double hi) {
+    if (!(v >= lo && v <= hi))
+      throw std::invalid_argument("part parameter " + name + " = " + std::to_string(v) + " is outside [" +
+                                  std::to_string(lo) + ", " + std::to_string(hi) + "]");
+  };
+  auto integer = [&](double lo, double hi) {
+    positive(lo, hi);
+    if (v != static_cast<int>(v)) throw std::invalid_argument("part parameter " + name + " must be a whole number");
+    return static_cast<int>(v);
+  };
+  if (name == "clock_mhz") positive(1, 1000), p.clock_mhz = v;
+  else if (name == "ports") p.ports = integer(1, 16);
+  else if (name == "port_bits") p.port_bits = integer(8, 1024);
+  else if (name == "ddr_peak_mb_s") positive(1, 1e6), p.ddr_peak_mb_s = v;
+  else if (name == "ddr.read_sequential") positive(0.01, 1), p.ddr.read_sequential = v;
+  else if (name == "ddr.read_random") positive(0.01, 1), p.ddr.read_random = v;
+  else if (name == "ddr.write_sequential") positive(0.01, 1), p.ddr.write_sequential = v;
+  else if (name == "ddr.write_random") positive(0.01, 1), p.ddr.write_random = v;
+  else if (name == "ddr.mixed") positive(0.01, 1), p.ddr.mixed = v;
+  else if (name == "burst_bytes") p.burst_bytes = integer(8, 4096);
+  else if (name == "dma_outstanding") p.dma_outstanding = integer(1, 64);
+  else if (name == "ddr_latency_ns") positive(0, 1e5), p.ddr_latency_ns = v;
+  else if (name == "call_overhead_us") positive(0, 1e5), p.call_overhead_us = v;
+  else
+    throw std::invalid_argument("unknown part parameter '" + name +
+                                "' (clock_mhz, ports, port_bits, ddr_peak_mb_s, ddr.read_sequential, ddr.read_random, "
+                                "ddr.write_sequential, ddr.write_random, ddr.mixed, burst_bytes, dma_outstanding, "
+                                "ddr_latency_ns, call_overhead_us)");
+  p.sources.push_back({name, "set by the user to " + std::to_string(v)});
+  return p;
+}
 
 const std::vector<Part>& parts() {
   static const std::vector<Part> all = {zynq7020(), zu9eg()};

@@ -35,13 +35,19 @@ struct Part {
   double ddr_peak_mb_s = 0; ///< DRAM interface peak bandwidth
   DdrEfficiency ddr;        ///< controller efficiency per access pattern
   int burst_bytes = 128;    ///< bytes per AXI burst a DMA issues (16 beats of 64 bits)
-  int dma_outstanding = 4;  ///< bursts one DMA channel keeps in flight
+  int dma_outstanding = 6;  ///< bursts one DMA channel keeps in flight
   double ddr_latency_ns = 150;  ///< a burst's trip PL -> DRAM -> PL beyond its controller time (pipelined)
   double call_overhead_us = 5;  ///< PS cost of one accelerator call: AXI-Lite + DMA registers, completion interrupt
   ResourceBudget budget;
   /// (parameter, where its value comes from), for the docs and the JSON report.
   std::vector<std::pair<std::string, std::string>> sources;
 };
+
+/// `part` with one parameter changed, for what-if questions: clock_mhz, ports, port_bits,
+/// ddr_peak_mb_s, ddr.read_sequential, ddr.read_random, ddr.write_sequential, ddr.write_random,
+/// ddr.mixed, burst_bytes, dma_outstanding, ddr_latency_ns, call_overhead_us. An unknown name or
+/// an out-of-range value: std::invalid_argument naming it. The change is recorded in `sources`.
+Part with_parameter(Part part, const std::string& name, double value);
 
 /// The parts the model knows: "zynq7020" (ZedBoard, the thesis's board) and "zu9eg" (ZCU102).
 const std::vector<Part>& parts();

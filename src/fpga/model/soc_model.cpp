@@ -302,7 +302,8 @@ std::string find_bottleneck(const ArchPlan& plan, const Part& part, double cycle
 }  // namespace
 
 ModelResult simulate(const ModelOptions& o) {
-  const Part& part = part_by_name(o.part);
+  Part part = part_by_name(o.part);
+  for (const auto& [name, value] : o.part_parameters) part = with_parameter(part, name, value);
   const double clock = o.clock_mhz == 0 ? part.clock_mhz : o.clock_mhz;
   if (!(clock > 0 && clock <= 1000))
     throw std::invalid_argument("fpga model: --clock-mhz " + std::to_string(o.clock_mhz) + " is not in (0, 1000]");
@@ -313,6 +314,7 @@ ModelResult simulate(const ModelOptions& o) {
   ModelResult res;
   res.arch = arch_name(o.arch);
   res.part = part.name;
+  res.part_description = part;
   res.clock_mhz = clock;
   res.frames = o.frames;
 

@@ -3,9 +3,11 @@
 // chapter 5) on a part, frames back to back, and report initiation interval, iteration latency,
 // frame rate, utilisations and the bottleneck. No SystemC type appears here.
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "fpga/arch/architectures.hpp"
+#include "fpga/model/part.hpp"
 
 namespace hf {
 namespace fpga {
@@ -20,6 +22,8 @@ struct ModelOptions {
   int ratio = 2;              ///< mm2m_sample's ratio (1, 2, 4, 8)
   int levels = 3;             ///< pyramid levels
   int hybrid_ports = 2;       ///< hybrid: DMAs / ports the 256-bit element is split over (2 or 4)
+  /// Part parameters changed for a what-if (with_parameter in part.hpp), applied in order.
+  std::vector<std::pair<std::string, double>> part_parameters;
 };
 
 /// One interval of a unit's activity: an accelerator call, one DMA transfer, one pipeline stage.
@@ -56,6 +60,7 @@ struct CallTiming {
 
 struct ModelResult {
   std::string arch, part;
+  Part part_description;               ///< the part as simulated, with any part_parameters applied
   double clock_mhz = 0;
   int frames = 0;
   double initiation_interval_ms = 0;   ///< steady state: mean time between frame completions
