@@ -62,7 +62,7 @@ target_compile_options(hf_hw_csim INTERFACE -Wno-unknown-pragmas -Wno-unused-lab
 
 # hf_kernels: every kernel's math + schedules (ref, fast, and the hw drivers with the HLS tops
 # they call), and the dispatch switch
-file(GLOB_RECURSE HF_KERNELS_SRC CONFIGURE_DEPENDS src/kernels/*.cpp src/hw/*.cpp)
+file(GLOB_RECURSE HF_KERNELS_SRC CONFIGURE_DEPENDS src/kernels/*.cpp)
 add_library(hf_kernels STATIC ${HF_KERNELS_SRC})
 target_link_libraries(hf_kernels PUBLIC hf_core hf_hw_csim PRIVATE OpenMP::OpenMP_CXX)
 

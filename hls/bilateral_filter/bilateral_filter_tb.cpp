@@ -7,7 +7,7 @@
 #include <cstdio>
 #include <vector>
 
-#include "hw/top/bilateral_filter_top.hpp"
+#include "kernels/bilateral_filter/bilateral_filter_top.hpp"
 #include "kernels/bilateral_filter/bilateral_filter_pixel.hpp"
 
 namespace {

@@ -6,7 +6,7 @@
 #include <cstdio>
 #include <vector>
 
-#include "hw/top/depth2vertex_top.hpp"
+#include "kernels/depth2vertex/depth2vertex_top.hpp"
 #include "hw/word_pack.hpp"
 #include "kernels/depth2vertex/depth2vertex_math.hpp"
 

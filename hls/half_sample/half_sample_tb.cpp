@@ -6,7 +6,7 @@
 #include <cstdio>
 #include <vector>
 
-#include "hw/top/half_sample_top.hpp"
+#include "kernels/half_sample/half_sample_top.hpp"
 #include "hw/word_pack.hpp"
 #include "kernels/half_sample/half_sample_hw.hpp"
 

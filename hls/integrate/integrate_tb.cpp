@@ -7,7 +7,7 @@
 #include <cstdio>
 #include <vector>
 
-#include "hw/top/integrate_top.hpp"
+#include "kernels/integrate/integrate_top.hpp"
 #include "kernels/integrate/integrate_voxel_math.hpp"
 
 int main() {

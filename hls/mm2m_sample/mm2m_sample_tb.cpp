@@ -4,7 +4,7 @@
 #include <cstring>
 #include <vector>
 
-#include "hw/top/mm2m_sample_top.hpp"
+#include "kernels/mm2m_sample/mm2m_sample_top.hpp"
 #include "hw/word_pack.hpp"
 #include "kernels/mm2m_sample/mm2m_sample_hw.hpp"
 

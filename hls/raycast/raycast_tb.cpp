@@ -3,12 +3,12 @@
 // lie on the analytic sphere and every clear miss must miss. Returns non-zero on a mismatch.
 // Builds with our C-simulation headers too (from the repository root, one line):
 //   g++ -std=c++17 -O2 -I src -I src/hw/csim -I include hls/raycast/raycast_tb.cpp
-//       src/hw/top/raycast_top.cpp -o raycast_tb && ./raycast_tb
+//       src/kernels/raycast/raycast_top.cpp -o raycast_tb && ./raycast_tb
 #include <cmath>
 #include <cstdio>
 #include <vector>
 
-#include "hw/top/raycast_top.hpp"
+#include "kernels/raycast/raycast_top.hpp"
 
 namespace {
 

@@ -7,7 +7,7 @@
 #include <cstdlib>
 #include <vector>
 
-#include "hw/top/reduce_top.hpp"
+#include "kernels/reduce/reduce_top.hpp"
 #include "kernels/reduce/reduce_math.hpp"
 
 int main() {

@@ -1,5 +1,5 @@
 # Vitis HLS project for reduce: C simulation, synthesis and C/RTL co-simulation of reduce_top
-# (src/hw/top/reduce_top.cpp) on the thesis's Zynq-7020 at 100 MHz.
+# (src/kernels/reduce/reduce_top.cpp) on the thesis's Zynq-7020 at 100 MHz.
 # Run from anywhere: vitis_hls -f hls/reduce/run_hls.tcl
 set here [file dirname [info script]]
 set repo [file normalize [file join $here .. ..]]
@@ -7,7 +7,7 @@ set cflags "-std=c++14 -I$repo/src -I$repo/include"
 
 open_project -reset reduce_prj
 set_top reduce_top
-add_files $repo/src/hw/top/reduce_top.cpp -cflags $cflags
+add_files $repo/src/kernels/reduce/reduce_top.cpp -cflags $cflags
 add_files -tb $here/reduce_tb.cpp -cflags $cflags
 open_solution -reset solution1
 set_part xc7z020clg484-1

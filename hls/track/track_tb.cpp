@@ -7,7 +7,7 @@
 #include <cstdio>
 #include <vector>
 
-#include "hw/top/track_top.hpp"
+#include "kernels/track/track_top.hpp"
 #include "kernels/track/track_math.hpp"
 
 namespace {

@@ -1,5 +1,5 @@
 # Vitis HLS project for vertex2normal: C simulation, synthesis and C/RTL co-simulation of vertex2normal_top
-# (src/hw/top/vertex2normal_top.cpp) on the thesis's Zynq-7020 at 100 MHz.
+# (src/kernels/vertex2normal/vertex2normal_top.cpp) on the thesis's Zynq-7020 at 100 MHz.
 # Run from anywhere: vitis_hls -f hls/vertex2normal/run_hls.tcl
 set here [file dirname [info script]]
 set repo [file normalize [file join $here .. ..]]
@@ -7,7 +7,7 @@ set cflags "-std=c++14 -I$repo/src -I$repo/include"
 
 open_project -reset hls_vertex2normal
 set_top vertex2normal_top
-add_files $repo/src/hw/top/vertex2normal_top.cpp -cflags $cflags
+add_files $repo/src/kernels/vertex2normal/vertex2normal_top.cpp -cflags $cflags
 add_files -tb $here/vertex2normal_tb.cpp -cflags $cflags
 open_solution -reset solution1
 set_part xc7z020clg484-1

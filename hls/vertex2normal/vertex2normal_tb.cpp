@@ -7,7 +7,7 @@
 #include <cstring>
 #include <vector>
 
-#include "hw/top/vertex2normal_top.hpp"
+#include "kernels/vertex2normal/vertex2normal_top.hpp"
 #include "hw/word_pack.hpp"
 #include "kernels/vertex2normal/vertex2normal_hw.hpp"
 

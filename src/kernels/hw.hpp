@@ -1,6 +1,6 @@
 #pragma once
 // The hw schedule: each FPGA-eligible kernel as synthesizable HLS C++ (<kernel>_hw.hpp, top in
-// src/hw/top/<kernel>_top.cpp), run here by C-simulation against our ap_fixed / hls::stream
+// src/kernels/<kernel>/<kernel>_top.cpp), run here by C-simulation against our ap_fixed / hls::stream
 // (src/hw/csim). These host drivers (<kernel>_hw.cpp) play the ARM's part: they copy the caller's
 // images into the buffers the top reads over AXI, call the top, copy results back, and check that
 // every stream was drained. Same signatures as kernels.hpp, without the schedule.

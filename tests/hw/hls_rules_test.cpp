@@ -1,5 +1,5 @@
 // The HLS coding rules (tests/support/hls_rules.hpp) hold in every synthesizable source: all of
-// src/hw except the C-simulation library, and every src/kernels/*/*_hw.hpp. The checker itself is
+// src/hw except the C-simulation library, and every src/kernels/*/*_hw.hpp and *_top.{hpp,cpp}. The checker itself is
 // tested first on snippets that break each rule.
 #include <gtest/gtest.h>
 
@@ -76,16 +76,21 @@ std::vector<fs::path> synthesizable_sources() {
     if (*rel.begin() == "csim") continue;  // the C-simulation library is host code
     if (e.path().extension() == ".hpp" || e.path().extension() == ".cpp") files.push_back(e.path());
   }
-  for (const auto& e : fs::recursive_directory_iterator(root / "src/kernels"))
-    if (e.is_regular_file() && e.path().filename().string().size() > 7 &&
-        e.path().filename().string().substr(e.path().filename().string().size() - 7) == "_hw.hpp")
+  // each kernel's design and its synthesis top (kernels/<kernel>/<kernel>_hw.hpp, _top.hpp, _top.cpp)
+  auto ends_with = [](const std::string& s, const std::string& tail) {
+    return s.size() > tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
+  };
+  for (const auto& e : fs::recursive_directory_iterator(root / "src/kernels")) {
+    const std::string name = e.path().filename().string();
+    if (e.is_regular_file() && (ends_with(name, "_hw.hpp") || ends_with(name, "_top.hpp") || ends_with(name, "_top.cpp")))
       files.push_back(e.path());
+  }
   return files;
 }
 
 TEST(HlsRules, HoldInEverySynthesizableSource) {
   const auto files = synthesizable_sources();
-  ASSERT_GE(files.size(), 3u) << "expected src/hw and the kernels' _hw.hpp files";
+  ASSERT_GE(files.size(), 27u) << "expected src/hw, the kernels' _hw.hpp files and their tops";
   for (const fs::path& f : files) {
     for (const HlsViolation& v : check_hls_rules(read_file(f)))
       ADD_FAILURE() << f.string() << ":" << v.line << ": " << v.rule;

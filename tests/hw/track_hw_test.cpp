@@ -9,7 +9,7 @@
 #include <string>
 
 #include "eval/kernel_error.hpp"
-#include "hw/top/track_top.hpp"
+#include "kernels/track/track_top.hpp"
 #include "support/tracking_frames.hpp"
 #include "kernels/hw.hpp"
 #include "kernels/hw_driver_util.hpp"

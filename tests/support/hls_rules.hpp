@@ -1,7 +1,7 @@
 #pragma once
 // A mechanical check of the HLS coding rules (issue 3, ARCHITECTURE.md "HLS kernel") on a source
 // file's text: what synthesis needs and what we promise of every file in src/hw (except the
-// C-simulation library) and every src/kernels/*/*_hw.hpp. Not a C++ parser: it works on the text
+// C-simulation library) and every src/kernels/*/*_hw.hpp and *_top.{hpp,cpp}. Not a C++ parser: it works on the text
 // with comments and string literals blanked out, which is enough for code written in our style.
 //
 // Rules:

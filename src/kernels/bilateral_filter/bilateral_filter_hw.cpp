@@ -4,7 +4,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "hw/top/bilateral_filter_top.hpp"
+#include "kernels/bilateral_filter/bilateral_filter_top.hpp"
 #include "kernels/bilateral_filter/bilateral_filter_hw_variants.hpp"
 #include "kernels/hw.hpp"
 #include "kernels/hw_driver_util.hpp"

@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include "hw/top/half_sample_top.hpp"
+#include "kernels/half_sample/half_sample_top.hpp"
 #include "kernels/half_sample/half_sample_hw.hpp"
 #include "kernels/hw.hpp"
 #include "kernels/hw_driver_util.hpp"

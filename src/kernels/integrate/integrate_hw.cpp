@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "hw/top/integrate_top.hpp"
+#include "kernels/integrate/integrate_top.hpp"
 #include "kernels/hw.hpp"
 #include "kernels/hw_driver_util.hpp"
 #include "kernels/input_checks.hpp"

@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include "hw/top/mm2m_sample_top.hpp"
+#include "kernels/mm2m_sample/mm2m_sample_top.hpp"
 #include "kernels/hw.hpp"
 #include "kernels/hw_driver_util.hpp"
 #include "kernels/mm2m_sample/mm2m_sample_hw.hpp"

@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "hw/top/raycast_top.hpp"
+#include "kernels/raycast/raycast_top.hpp"
 #include "kernels/hw.hpp"
 #include "kernels/hw_driver_util.hpp"
 #include "kernels/raycast/raycast_math.hpp"

@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include "hw/top/reduce_top.hpp"
+#include "kernels/reduce/reduce_top.hpp"
 #include "kernels/hw.hpp"
 #include "kernels/hw_driver_util.hpp"
 #include "kernels/input_checks.hpp"

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "hw/top/track_top.hpp"
+#include "kernels/track/track_top.hpp"
 #include "kernels/camera_math.hpp"
 #include "kernels/hw.hpp"
 #include "kernels/hw_driver_util.hpp"

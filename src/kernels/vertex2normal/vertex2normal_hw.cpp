@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include "hw/top/vertex2normal_top.hpp"
+#include "kernels/vertex2normal/vertex2normal_top.hpp"
 #include "kernels/hw.hpp"
 #include "kernels/hw_driver_util.hpp"
 #include "kernels/vertex2normal/vertex2normal_hw.hpp"

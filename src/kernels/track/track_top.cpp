@@ -1,7 +1,7 @@
 // Synthesis tops of track: read the current frame, associate it through the scratchpad, write
 // the results (DATAFLOW); the model maps are read by the kernel stage's own row bursts. The two
 // tops differ only in the scratchpad's size.
-#include "hw/top/track_top.hpp"
+#include "kernels/track/track_top.hpp"
 
 #include "hw/stream_image.hpp"
 

@@ -1,5 +1,5 @@
 // Synthesis top of vertex2normal: read -> vertex2normal_hw -> write (DATAFLOW).
-#include "hw/top/vertex2normal_top.hpp"
+#include "kernels/vertex2normal/vertex2normal_top.hpp"
 
 #include <hls_stream.h>
 

@@ -1,6 +1,6 @@
 // Synthesis tops of bilateral_filter: read -> bilateral_filter_hw -> write (DATAFLOW), one per
 // window size and range weight.
-#include "hw/top/bilateral_filter_top.hpp"
+#include "kernels/bilateral_filter/bilateral_filter_top.hpp"
 
 #include <hls_stream.h>
 

@@ -1,5 +1,5 @@
 // Synthesis top of depth2vertex: read -> depth2vertex_hw -> write (DATAFLOW).
-#include "hw/top/depth2vertex_top.hpp"
+#include "kernels/depth2vertex/depth2vertex_top.hpp"
 
 #include <hls_stream.h>
 

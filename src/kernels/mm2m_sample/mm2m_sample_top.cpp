@@ -1,5 +1,5 @@
 // mm2m_sample's synthesis top: read -> mm2m_sample_hw -> write (DATAFLOW).
-#include "hw/top/mm2m_sample_top.hpp"
+#include "kernels/mm2m_sample/mm2m_sample_top.hpp"
 
 #include <hls_stream.h>
 

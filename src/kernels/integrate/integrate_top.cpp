@@ -1,6 +1,6 @@
 // Synthesis top of integrate: stream the depth map into the kernel stage, which keeps it on chip
 // and updates the DRAM volume in place (DATAFLOW; the volume is a read-modify-write m_axi port).
-#include "hw/top/integrate_top.hpp"
+#include "kernels/integrate/integrate_top.hpp"
 
 #include "hw/stream_image.hpp"
 

@@ -1,5 +1,5 @@
 // Synthesis top of half_sample: read -> half_sample_hw -> write (DATAFLOW).
-#include "hw/top/half_sample_top.hpp"
+#include "kernels/half_sample/half_sample_top.hpp"
 
 #include <hls_stream.h>
 

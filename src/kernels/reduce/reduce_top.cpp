@@ -1,5 +1,5 @@
 // Synthesis top of reduce: read the track results, accumulate, write the 32 sums (DATAFLOW).
-#include "hw/top/reduce_top.hpp"
+#include "kernels/reduce/reduce_top.hpp"
 
 #include "hw/stream_image.hpp"
 

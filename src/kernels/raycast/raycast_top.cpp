@@ -1,6 +1,6 @@
 // raycast's synthesis top: AXI interfaces and the DATAFLOW of ray generation -> march -> write.
 // The depths are the cosim testbench's sizes (hls/raycast/raycast_tb.cpp: 64^3, 64x48).
-#include "hw/top/raycast_top.hpp"
+#include "kernels/raycast/raycast_top.hpp"
 
 namespace hf::hw {
 
