@@ -42,7 +42,9 @@ find_package(Threads REQUIRED)
 # hf_core: public types (header-only plus small helpers)
 file(GLOB HF_CORE_SRC CONFIGURE_DEPENDS src/core/*.cpp)
 add_library(hf_core STATIC ${HF_CORE_SRC})
-target_include_directories(hf_core PUBLIC include src)
+# Targets export only include/ (the public API); each library sees src/ privately, so nothing that
+# links a library reaches into its internals by accident (tests take src/ through hf_test_support).
+target_include_directories(hf_core PUBLIC include PRIVATE src)
 target_link_libraries(hf_core PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json)
 
 # hf_hw_csim: the HLS types and streams the hw schedule compiles against. Ours (src/hw/csim)
@@ -59,27 +61,36 @@ endif()
 # HLS pragmas mean nothing to g++, and the loop labels HLS reports use are never jumped to.
 # Variable-length arrays are not synthesizable: sizes must be compile-time maxima.
 target_compile_options(hf_hw_csim INTERFACE -Wno-unknown-pragmas -Wno-unused-label -Werror=vla)
+# The designs' maximum sizes (src/hw/hw_limits.hpp) default to what fits the synthesis target, an
+# xc7z020 (320x240 frames, 256^3 volumes). The host's C-simulation is not bound by BRAM: it builds
+# them for 640x480 frames (`--ratio 1`) and 512^3 volumes, as the hw schedule has always run.
+set(HF_HW_CSIM_MAXIMA HF_HW_MAX_ROWS=480 HF_HW_MAX_COLS=640 HF_HW_MAX_VOLUME_RES=512)
+target_compile_definitions(hf_hw_csim INTERFACE ${HF_HW_CSIM_MAXIMA})
 
 # hf_kernels: every kernel's math + schedules (ref, fast, and the hw drivers with the HLS tops
 # they call), and the dispatch switch
 file(GLOB_RECURSE HF_KERNELS_SRC CONFIGURE_DEPENDS src/kernels/*.cpp)
 add_library(hf_kernels STATIC ${HF_KERNELS_SRC})
 target_link_libraries(hf_kernels PUBLIC hf_core hf_hw_csim PRIVATE OpenMP::OpenMP_CXX)
+target_include_directories(hf_kernels PRIVATE src)
 
 # hf_io: datasets, synthetic generator, writers
 file(GLOB_RECURSE HF_IO_SRC CONFIGURE_DEPENDS src/io/*.cpp)
 add_library(hf_io STATIC ${HF_IO_SRC})
 target_link_libraries(hf_io PUBLIC hf_core PNG::PNG PRIVATE OpenMP::OpenMP_CXX)
+target_include_directories(hf_io PRIVATE src)
 
 # hf_eval: trajectory and reconstruction scoring, mesh extraction
 file(GLOB_RECURSE HF_EVAL_SRC CONFIGURE_DEPENDS src/eval/*.cpp)
 add_library(hf_eval STATIC ${HF_EVAL_SRC})
 target_link_libraries(hf_eval PUBLIC hf_core PRIVATE OpenMP::OpenMP_CXX)
+target_include_directories(hf_eval PRIVATE src)
 
 # hf_pipeline: the KinectFusion frame loop
 file(GLOB_RECURSE HF_PIPELINE_SRC CONFIGURE_DEPENDS src/pipeline/*.cpp)
 add_library(hf_pipeline STATIC ${HF_PIPELINE_SRC})
 target_link_libraries(hf_pipeline PUBLIC hf_kernels)
+target_include_directories(hf_pipeline PRIVATE src)
 
 # hf_fpga: the system level (chapter 5 and on): the multi-kernel dataflow architectures built from
 # the kernels' hw designs (src/fpga/arch/), the timed SystemC model of the SoC, the part
@@ -93,12 +104,18 @@ endif()
 file(GLOB_RECURSE HF_FPGA_SRC CONFIGURE_DEPENDS src/fpga/*.cpp)
 add_library(hf_fpga STATIC ${HF_FPGA_SRC})
 target_link_libraries(hf_fpga PUBLIC hf_kernels ${HF_SYSTEMC_LIBRARY} Threads::Threads)
+target_include_directories(hf_fpga PRIVATE src)
 target_include_directories(hf_fpga SYSTEM PRIVATE ${HF_SYSTEMC_INCLUDE_DIR})
 
 # the CLI
 file(GLOB HF_APP_SRC CONFIGURE_DEPENDS apps/*.cpp)
 add_executable(hlsfusion ${HF_APP_SRC})
 target_link_libraries(hlsfusion PRIVATE hf_pipeline hf_fpga hf_io hf_eval OpenMP::OpenMP_CXX)
+# The CLI uses the io/ and eval/ layers' headers (datasets, writers, scoring), which have no
+# include/ counterpart yet, so it sees src/ privately; it does not include kernels/ or hw/
+# internals (hw counts come through include/hlsfusion/hw_context.hpp; the ctest
+# apps_use_no_kernel_internals checks this).
+target_include_directories(hlsfusion PRIVATE src)
 if(CLI11_FOUND)
   target_link_libraries(hlsfusion PRIVATE CLI11::CLI11)
 endif()
@@ -114,6 +131,7 @@ if(HF_BUILD_TESTS)
   if(benchmark_FOUND)
     add_executable(bench_kernels bench/kernels_bench.cpp)
     target_link_libraries(bench_kernels PRIVATE hf_kernels hf_io benchmark::benchmark OpenMP::OpenMP_CXX)
+    target_include_directories(bench_kernels PRIVATE ${PROJECT_SOURCE_DIR}/src)  # the synthetic generator's header (io/)
     add_test(NAME bench_kernels COMMAND bench_kernels --benchmark_min_time=0.2)
     set_tests_properties(bench_kernels PROPERTIES LABELS bench)
   endif()

@@ -14,8 +14,8 @@
 #include "eval/hw_cost_model.hpp"
 #include "eval/kernel_error.hpp"
 #include "hlsfusion/pipeline.hpp"
-#include "kernels/hw.hpp"
-#include "kernels/ref.hpp"
+#include "hlsfusion/hw_context.hpp"
+#include "hlsfusion/kernels.hpp"
 #include "source.hpp"
 #include "thesis_table.hpp"
 
@@ -71,7 +71,9 @@ nlohmann::json run_kernel_accuracy(const KernelsOptions& o, std::string& markdow
   Pipeline pipe(cfg, ScheduleTable(Schedule::fast));
   const Intrinsics K = cfg.camera.scaled(static_cast<float>(cfg.compute_ratio));
   std::map<std::string, KernelTally> tally;
-  hw::reset_counters();
+  // The designs run in a context of their own: its counts are this comparison's alone (the
+  // pipeline, on fast, has its own).
+  hw::HwContext hwc;
   size_t next = 0;
   Progress progress(n, true);
   for (size_t i = 0; i < n; ++i) {
@@ -86,56 +88,69 @@ nlohmann::json run_kernel_accuracy(const KernelsOptions& o, std::string& markdow
 
       Image<float> mm_ref, mm_hw;
       const Mm2mParams mp{cfg.compute_ratio, frame.units_per_metre};
-      compare(tally["mm2m_sample"], [&] { ref::mm2m_sample(mm_ref, frame.depth, mp); },
-              [&] { hw::mm2m_sample(mm_hw, frame.depth, mp); }, [&] { return eval::compare_depth(mm_ref, mm_hw); });
+      compare(
+          tally["mm2m_sample"], [&] { mm2m_sample(mm_ref, frame.depth, mp); },
+          [&] { mm2m_sample(mm_hw, frame.depth, mp, Schedule::hw, &hwc); },
+          [&] { return eval::compare_depth(mm_ref, mm_hw); });
 
       Image<float> bf_ref, bf_hw;
       const BilateralParams bp{cfg.bilateral_radius, cfg.bilateral_gaussian_delta, cfg.bilateral_e_delta_m};
-      compare(tally["bilateral_filter"], [&] { ref::bilateral_filter(bf_ref, mm_ref, bp); },
-              [&] { hw::bilateral_filter(bf_hw, mm_ref, bp); }, [&] { return eval::compare_depth(bf_ref, bf_hw); });
+      compare(
+          tally["bilateral_filter"], [&] { bilateral_filter(bf_ref, mm_ref, bp); },
+          [&] { bilateral_filter(bf_hw, mm_ref, bp, Schedule::hw, &hwc); },
+          [&] { return eval::compare_depth(bf_ref, bf_hw); });
 
       std::array<Image<float>, 3> pyr;
       pyr[0] = bf_ref;
       for (int l = 1; l < 3; ++l) {
         Image<float> hs_hw;
         const HalfSampleParams hp{cfg.bilateral_e_delta_m};
-        compare(tally["half_sample"], [&] { ref::half_sample(pyr[l], pyr[l - 1], hp); },
-                [&] { hw::half_sample(hs_hw, pyr[l - 1], hp); }, [&] { return eval::compare_depth(pyr[l], hs_hw); });
+        compare(
+            tally["half_sample"], [&] { half_sample(pyr[l], pyr[l - 1], hp); },
+            [&] { half_sample(hs_hw, pyr[l - 1], hp, Schedule::hw, &hwc); },
+            [&] { return eval::compare_depth(pyr[l], hs_hw); });
       }
       std::array<Image<Vec3f>, 3> vert, norm;
       for (int l = 0; l < 3; ++l) {
         Image<Vec3f> v_hw, n_hw;
         const Intrinsics Kl = K.level(l);
-        compare(tally["depth2vertex"], [&] { ref::depth2vertex(vert[l], pyr[l], Kl); },
-                [&] { hw::depth2vertex(v_hw, pyr[l], Kl); }, [&] { return eval::compare_vertex(vert[l], v_hw); });
-        compare(tally["vertex2normal"], [&] { ref::vertex2normal(norm[l], vert[l]); },
-                [&] { hw::vertex2normal(n_hw, vert[l]); }, [&] { return eval::compare_normal(norm[l], n_hw); });
+        compare(
+            tally["depth2vertex"], [&] { depth2vertex(vert[l], pyr[l], Kl); },
+            [&] { depth2vertex(v_hw, pyr[l], Kl, Schedule::hw, &hwc); },
+            [&] { return eval::compare_vertex(vert[l], v_hw); });
+        compare(
+            tally["vertex2normal"], [&] { vertex2normal(norm[l], vert[l]); },
+            [&] { vertex2normal(n_hw, vert[l], Schedule::hw, &hwc); },
+            [&] { return eval::compare_normal(norm[l], n_hw); });
       }
 
       Image<TrackData> tr_ref, tr_hw;
       const TrackParams tp{cfg.dist_threshold_m, cfg.normal_threshold};
-      compare(tally["track"],
-              [&] { ref::track(tr_ref, vert[0], norm[0], model_v, model_n, prior, model_pose, K, tp); },
-              [&] { hw::track(tr_hw, vert[0], norm[0], model_v, model_n, prior, model_pose, K, tp); },
-              [&] { return eval::compare_track(tr_ref, tr_hw); });
+      compare(
+          tally["track"], [&] { track(tr_ref, vert[0], norm[0], model_v, model_n, prior, model_pose, K, tp); },
+          [&] { track(tr_hw, vert[0], norm[0], model_v, model_n, prior, model_pose, K, tp, Schedule::hw, &hwc); },
+          [&] { return eval::compare_track(tr_ref, tr_hw); });
       ReduceSums rs_ref, rs_hw;
-      compare(tally["reduce"], [&] { ref::reduce(rs_ref, tr_ref); }, [&] { hw::reduce(rs_hw, tr_ref); },
-              [&] { return eval::compare_reduce(rs_ref, rs_hw); });
+      compare(
+          tally["reduce"], [&] { reduce(rs_ref, tr_ref); }, [&] { reduce(rs_hw, tr_ref, Schedule::hw, &hwc); },
+          [&] { return eval::compare_reduce(rs_ref, rs_hw); });
 
       // Integrate and raycast from the pose the pipeline settles on for this frame.
       pipe.process(frame);
       const Pose pose = pipe.pose();
       Volume vol_ref = before, vol_hw = before;
       const IntegrateParams ip{cfg.mu_m, cfg.max_weight};
-      compare(tally["integrate"], [&] { ref::integrate(vol_ref, mm_ref, K, pose, ip); },
-              [&] { hw::integrate(vol_hw, mm_ref, K, pose, ip); },
-              [&] { return eval::compare_volume_update(before, vol_ref, vol_hw); });
+      compare(
+          tally["integrate"], [&] { integrate(vol_ref, mm_ref, K, pose, ip); },
+          [&] { integrate(vol_hw, mm_ref, K, pose, ip, Schedule::hw, &hwc); },
+          [&] { return eval::compare_volume_update(before, vol_ref, vol_hw); });
       Image<Vec3f> rv_ref, rn_ref, rv_hw, rn_hw;
       const RaycastParams rp{cfg.mu_m, cfg.near_plane_m, cfg.far_plane_m};
       const int w = cfg.compute_width(), h = cfg.compute_height();
-      compare(tally["raycast"], [&] { ref::raycast(rv_ref, rn_ref, w, h, vol_ref, K, pose, rp); },
-              [&] { hw::raycast(rv_hw, rn_hw, w, h, vol_ref, K, pose, rp); },
-              [&] { return eval::compare_vertex(rv_ref, rv_hw); });
+      compare(
+          tally["raycast"], [&] { raycast(rv_ref, rn_ref, w, h, vol_ref, K, pose, rp); },
+          [&] { raycast(rv_hw, rn_hw, w, h, vol_ref, K, pose, rp, Schedule::hw, &hwc); },
+          [&] { return eval::compare_vertex(rv_ref, rv_hw); });
       tally["raycast_normal"].add(eval::compare_normal(rn_ref, rn_hw));
     } else {
       pipe.process(frame);
@@ -151,7 +166,7 @@ nlohmann::json run_kernel_accuracy(const KernelsOptions& o, std::string& markdow
   ci.ratio = cfg.compute_ratio;
   for (int l = 0; l < 3; ++l) ci.icp_iterations[l] = cfg.pyramid_iterations[l];
   ci.volume_resolution = cfg.volume_resolution;
-  const hw::HwCounters& c = hw::counters();
+  const hw::HwCounters& c = hwc.counters;
   const double ns = double(samples.size());
   ci.integrate_voxels_per_frame = double(c.integrate_voxels) / ns;
   ci.raycast_steps_per_frame = double(c.raycast_steps) / ns;

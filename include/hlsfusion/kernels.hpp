@@ -4,6 +4,10 @@
 // C-simulated). update_pose and check_pose have no hw design (the thesis's system runs them on
 // the ARM): Schedule::hw runs their ref. Asking for a schedule a kernel lacks throws
 // std::invalid_argument naming the kernel and the schedule.
+// The hw schedule's buffers and counts live in a caller-owned hw::HwContext (hw_context.hpp),
+// passed as every hw-capable kernel's last argument `ctx`; ref and fast ignore it. With ctx
+// null, Schedule::hw uses the calling thread's own context (hw::thread_context()), so callers
+// that never read counts need not hold one and two threads still never share one.
 #include <array>
 #include <string>
 
@@ -12,6 +16,10 @@
 namespace hf {
 
 enum class Schedule { ref, fast, hw };
+
+namespace hw {
+class HwContext;  // the hw schedule's caller-owned state: hlsfusion/hw_context.hpp
+}
 
 enum class Kernel {
   mm2m_sample,
@@ -61,7 +69,8 @@ struct Mm2mParams {
   float units_per_metre = 1000.0f;  ///< raw depth units per metre
 };
 /// out(x, y) = in(x*ratio, y*ratio) / units_per_metre (SPEC mm2m_sample). out is resized.
-void mm2m_sample(Image<float>& out, const Image<uint16_t>& in, const Mm2mParams& p, Schedule s = Schedule::ref);
+void mm2m_sample(Image<float>& out, const Image<uint16_t>& in, const Mm2mParams& p, Schedule s = Schedule::ref,
+        hw::HwContext* ctx = nullptr);
 
 struct BilateralParams {
   int radius = 2;                ///< px
@@ -69,19 +78,23 @@ struct BilateralParams {
   float e_delta_m = 0.1f;        ///< metres, range sigma
 };
 void bilateral_filter(Image<float>& out, const Image<float>& in, const BilateralParams& p,
-                      Schedule s = Schedule::ref);
+                      Schedule s = Schedule::ref,
+        hw::HwContext* ctx = nullptr);
 
 struct HalfSampleParams {
   float e_delta_m = 0.1f;  ///< metres; pixels further than 3 * e_delta from the block's top-left are dropped
 };
 /// out is (in.width / 2) x (in.height / 2).
-void half_sample(Image<float>& out, const Image<float>& in, const HalfSampleParams& p, Schedule s = Schedule::ref);
+void half_sample(Image<float>& out, const Image<float>& in, const HalfSampleParams& p, Schedule s = Schedule::ref,
+        hw::HwContext* ctx = nullptr);
 
 /// v = d * K^-1 (x, y, 1); d = 0 -> v = 0. out is resized to depth's size.
-void depth2vertex(Image<Vec3f>& out, const Image<float>& depth, const Intrinsics& K, Schedule s = Schedule::ref);
+void depth2vertex(Image<Vec3f>& out, const Image<float>& depth, const Intrinsics& K, Schedule s = Schedule::ref,
+        hw::HwContext* ctx = nullptr);
 
 /// Cross product of central differences; invalid normals have x = kInvalidNormal.
-void vertex2normal(Image<Vec3f>& out, const Image<Vec3f>& vertex, Schedule s = Schedule::ref);
+void vertex2normal(Image<Vec3f>& out, const Image<Vec3f>& vertex, Schedule s = Schedule::ref,
+        hw::HwContext* ctx = nullptr);
 
 /// Per-pixel ICP association result (SLAMBench TrackData).
 struct TrackData {
@@ -97,7 +110,8 @@ struct TrackParams {
 /// rendered from `ref_pose` with intrinsics `ref_K`). `pose` is the current camera-to-world estimate.
 void track(Image<TrackData>& out, const Image<Vec3f>& vertex, const Image<Vec3f>& normal,
            const Image<Vec3f>& ref_vertex, const Image<Vec3f>& ref_normal, const Pose& pose,
-           const Pose& ref_pose, const Intrinsics& ref_K, const TrackParams& p, Schedule s = Schedule::ref);
+           const Pose& ref_pose, const Intrinsics& ref_K, const TrackParams& p, Schedule s = Schedule::ref,
+        hw::HwContext* ctx = nullptr);
 
 /// The 32 sums of reduce: [0] sum e^2, [1..6] J^T e, [7..27] upper triangle of J^T J (row-major),
 /// [28] inliers, [29] count of -4, [30] count of -5, [31] other failures.
@@ -106,7 +120,8 @@ struct ReduceSums {
   double error_sq() const { return v[0]; }
   double inliers() const { return v[28]; }
 };
-void reduce(ReduceSums& out, const Image<TrackData>& track, Schedule s = Schedule::ref);
+void reduce(ReduceSums& out, const Image<TrackData>& track, Schedule s = Schedule::ref,
+        hw::HwContext* ctx = nullptr);
 
 /// track then reduce in one call. ref writes the per-pixel results into `scratch` and reduces
 /// them; fast fuses the two (no per-pixel image, per-thread partial sums) and leaves `scratch`
@@ -114,7 +129,8 @@ void reduce(ReduceSums& out, const Image<TrackData>& track, Schedule s = Schedul
 void track_reduce(ReduceSums& out, Image<TrackData>& scratch, const Image<Vec3f>& vertex,
                   const Image<Vec3f>& normal, const Image<Vec3f>& ref_vertex, const Image<Vec3f>& ref_normal,
                   const Pose& pose, const Pose& ref_pose, const Intrinsics& ref_K, const TrackParams& p,
-                  Schedule s = Schedule::ref);
+                  Schedule s = Schedule::ref,
+        hw::HwContext* ctx = nullptr);
 
 struct UpdatePoseParams {
   float icp_threshold = 1e-5f;
@@ -137,7 +153,8 @@ struct IntegrateParams {
 };
 /// Fuses `depth` (metres, compute size, intrinsics K) seen from `pose` (camera to world) into vol.
 void integrate(Volume& vol, const Image<float>& depth, const Intrinsics& K, const Pose& pose,
-               const IntegrateParams& p, Schedule s = Schedule::ref);
+               const IntegrateParams& p, Schedule s = Schedule::ref,
+        hw::HwContext* ctx = nullptr);
 
 struct RaycastParams {
   float mu_m = 0.1f;
@@ -147,6 +164,7 @@ struct RaycastParams {
 /// Renders world-frame vertex and normal maps of the zero crossing seen from `pose`; misses give
 /// vertex 0 and an invalid normal. Output size is width x height.
 void raycast(Image<Vec3f>& vertex, Image<Vec3f>& normal, int width, int height, const Volume& vol,
-             const Intrinsics& K, const Pose& pose, const RaycastParams& p, Schedule s = Schedule::ref);
+             const Intrinsics& K, const Pose& pose, const RaycastParams& p, Schedule s = Schedule::ref,
+        hw::HwContext* ctx = nullptr);
 
 }  // namespace hf

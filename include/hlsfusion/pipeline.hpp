@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "hlsfusion/config.hpp"
+#include "hlsfusion/hw_context.hpp"
 #include "hlsfusion/kernels.hpp"
 
 namespace hf {
@@ -43,6 +44,10 @@ class Pipeline {
   const Volume& volume() const { return volume_; }
   const Config& config() const { return config_; }
   const ScheduleTable& schedules() const { return schedules_; }
+  /// The hw schedule's state of this pipeline alone: the counts of its hw calls (reset them with
+  /// hw_context().reset_counters()) and its AXI buffers. Renders count too.
+  hw::HwContext& hw_context() { return hw_; }
+  const hw::HwContext& hw_context() const { return hw_; }
 
   /// Raycasts the model from an arbitrary pose into caller buffers (world-frame vertex/normal),
   /// between depths near_m and far_m along the optical axis.
@@ -79,6 +84,8 @@ class Pipeline {
   std::array<Image<Vec3f>, 3> vertex_, normal_;
   Image<Vec3f> ref_vertex_, ref_normal_;   ///< raycast, world frame
   Image<TrackData> track_data_;
+  // mutable: render_model() is const for the model, yet its hw raycast adds to the counts.
+  mutable hw::HwContext hw_;
 };
 
 }  // namespace hf

@@ -83,14 +83,14 @@ void Pipeline::preprocess(const DepthFrame& frame, FrameResult& r) {
   {
     KernelTimer t(r, Kernel::mm2m_sample);
     mm2m_sample(raw_depth_, frame.depth, Mm2mParams{config_.compute_ratio, frame.units_per_metre},
-                schedules_[Kernel::mm2m_sample]);
+                schedules_[Kernel::mm2m_sample], &hw_);
   }
   {
     KernelTimer t(r, Kernel::bilateral_filter);
     bilateral_filter(depth_pyramid_[0], raw_depth_,
                      BilateralParams{config_.bilateral_radius, config_.bilateral_gaussian_delta,
                                      config_.bilateral_e_delta_m},
-                     schedules_[Kernel::bilateral_filter]);
+                     schedules_[Kernel::bilateral_filter], &hw_);
   }
   r.preprocess = {true, true};
 }
@@ -102,15 +102,15 @@ bool Pipeline::track(FrameResult& r) {
     KernelTimer t(r, Kernel::half_sample);
     for (int l = 1; l < 3; ++l)
       half_sample(depth_pyramid_[l], depth_pyramid_[l - 1], HalfSampleParams{config_.bilateral_e_delta_m},
-                  schedules_[Kernel::half_sample]);
+                  schedules_[Kernel::half_sample], &hw_);
   }
   for (int l = 0; l < 3; ++l) {
     {
       KernelTimer t(r, Kernel::depth2vertex);
-      depth2vertex(vertex_[l], depth_pyramid_[l], K_.level(l), schedules_[Kernel::depth2vertex]);
+      depth2vertex(vertex_[l], depth_pyramid_[l], K_.level(l), schedules_[Kernel::depth2vertex], &hw_);
     }
     KernelTimer t(r, Kernel::vertex2normal);
-    vertex2normal(normal_[l], vertex_[l], schedules_[Kernel::vertex2normal]);
+    vertex2normal(normal_[l], vertex_[l], schedules_[Kernel::vertex2normal], &hw_);
   }
 
   const Pose old_pose = pose_;
@@ -125,15 +125,15 @@ bool Pipeline::track(FrameResult& r) {
         // pair's time is booked under track. ref keeps them apart so each is timed.
         KernelTimer t(r, Kernel::track);
         track_reduce(sums, track_data_, vertex_[l], normal_[l], ref_vertex_, ref_normal_, pose_, raycast_pose_, K_,
-                     tp, schedules_[Kernel::track]);
+                     tp, schedules_[Kernel::track], &hw_);
       } else {
         {
           KernelTimer t(r, Kernel::track);
           hf::track(track_data_, vertex_[l], normal_[l], ref_vertex_, ref_normal_, pose_, raycast_pose_, K_, tp,
-                    schedules_[Kernel::track]);
+                    schedules_[Kernel::track], &hw_);
         }
         KernelTimer t(r, Kernel::reduce);
-        reduce(sums, track_data_, schedules_[Kernel::reduce]);
+        reduce(sums, track_data_, schedules_[Kernel::reduce], &hw_);
       }
       KernelTimer t(r, Kernel::update_pose);
       if (update_pose(pose_, sums, up, schedules_[Kernel::update_pose])) break;
@@ -153,7 +153,7 @@ bool Pipeline::track(FrameResult& r) {
 void Pipeline::integrate(FrameResult& r) {
   KernelTimer t(r, Kernel::integrate);
   hf::integrate(volume_, raw_depth_, K_, pose_, IntegrateParams{config_.mu_m, config_.max_weight},
-                schedules_[Kernel::integrate]);
+                schedules_[Kernel::integrate], &hw_);
   r.integrate = {true, true};
 }
 
@@ -161,7 +161,8 @@ void Pipeline::raycast(FrameResult& r) {
   KernelTimer t(r, Kernel::raycast);
   raycast_pose_ = pose_;
   hf::raycast(ref_vertex_, ref_normal_, config_.compute_width(), config_.compute_height(), volume_, K_, pose_,
-              RaycastParams{config_.mu_m, config_.near_plane_m, config_.far_plane_m}, schedules_[Kernel::raycast]);
+              RaycastParams{config_.mu_m, config_.near_plane_m, config_.far_plane_m}, schedules_[Kernel::raycast],
+              &hw_);
   r.raycast = {true, true};
   have_raycast_ = true;
 }
@@ -169,7 +170,7 @@ void Pipeline::raycast(FrameResult& r) {
 void Pipeline::render_model(Image<Vec3f>& vertex, Image<Vec3f>& normal, const Pose& pose, const Intrinsics& K,
                             int width, int height, float near_m, float far_m) const {
   hf::raycast(vertex, normal, width, height, volume_, K, pose, RaycastParams{config_.mu_m, near_m, far_m},
-              schedules_[Kernel::raycast]);
+              schedules_[Kernel::raycast], &hw_);
 }
 
 }  // namespace hf

@@ -18,12 +18,13 @@ namespace {
 /// One variant over all frames (noisy and noise-free) against ref of the same radius.
 eval::KernelError measure(int radius, hw::RangeExp e, bool noisy) {
   eval::KernelError total;
+  hw::HwContext ctx;
   const BilateralParams p{radius, 4.0f, 0.1f};
   for (const ImageFrame& f : image_frames()) {
     if (f.noisy != noisy) continue;
     Image<float> ref, out;
     ref::bilateral_filter(ref, f.depth, p);
-    hw::bilateral_filter_variant(out, f.depth, p, e);  // throws if a stream was left unread
+    hw::bilateral_filter_variant(ctx, out, f.depth, p, e);  // throws if a stream was left unread
     eval::merge(total, eval::compare_depth(ref, out));
   }
   return total;
@@ -43,13 +44,14 @@ void expect_within(const eval::KernelError& e, const Bound& b, const std::string
 }
 
 TEST(BilateralFilterHw, DefaultDesignMeetsTheThesisTargetOnLr2Frames) {
+  hw::HwContext ctx;  // this test's own hw buffers and counts
   for (bool noisy : {false, true}) {
     eval::KernelError total;
     for (const ImageFrame& f : image_frames()) {
       if (f.noisy != noisy) continue;
       Image<float> ref, out;
       ref::bilateral_filter(ref, f.depth, BilateralParams{});
-      ASSERT_NO_THROW(hw::bilateral_filter(out, f.depth, BilateralParams{}));
+      ASSERT_NO_THROW(hw::bilateral_filter(ctx, out, f.depth, BilateralParams{}));
       eval::merge(total, eval::compare_depth(ref, out));
     }
     RecordProperty(noisy ? "noisy" : "noise_free", describe(total));
@@ -79,13 +81,14 @@ TEST(BilateralFilterHw, VariantsOfTheAccuracyTable) {
 }
 
 TEST(BilateralFilterHw, ConstantImageStaysConstant) {
+  hw::HwContext ctx;  // this test's own hw buffers and counts
   // 1.5 m is a multiple of depth_t's 2^-10 m step, so only bf_calc_t's truncation of w * I
   // (2^-20 per term, the quotient below the true mean) moves the result: < 4 ulp of 2^-20.
   const Image<float> in(37, 23, 1.5f);
   for (int radius : {1, 2})
     for (hw::RangeExp e : {hw::RangeExp::pwl, hw::RangeExp::exact}) {
       Image<float> out;
-      hw::bilateral_filter_variant(out, in, BilateralParams{radius, 4.0f, 0.1f}, e);
+      hw::bilateral_filter_variant(ctx, out, in, BilateralParams{radius, 4.0f, 0.1f}, e);
       ASSERT_EQ(out.width, in.width);
       ASSERT_EQ(out.height, in.height);
       for (float v : out.data) ASSERT_NEAR(v, 1.5f, 4.0 / (1 << 20)) << "radius " << radius << ", " << hw::range_exp_name(e);
@@ -93,23 +96,25 @@ TEST(BilateralFilterHw, ConstantImageStaysConstant) {
 }
 
 TEST(BilateralFilterHw, HolesStayHolesAndAZeroNeighbourIsSkipped) {
+  hw::HwContext ctx;  // this test's own hw buffers and counts
   Image<float> in(9, 9, 2.0f);
   in(4, 4) = 0.0f;
   in(1, 1) = 0.0f;
   Image<float> out;
-  hw::bilateral_filter(out, in, BilateralParams{});
+  hw::bilateral_filter(ctx, out, in, BilateralParams{});
   EXPECT_EQ(out(4, 4), 0.0f);
   EXPECT_EQ(out(1, 1), 0.0f);
   EXPECT_EQ(out(2, 2), 2.0f);  // its neighbours (1, 1) and (4, 4) are skipped, the rest are 2
 }
 
 TEST(BilateralFilterHw, RejectsRadiiWithoutADesign) {
+  hw::HwContext ctx;  // this test's own hw buffers and counts
   Image<float> out;
   const Image<float> in(8, 8, 1.0f);
-  EXPECT_THROW(hw::bilateral_filter(out, in, BilateralParams{3, 4.0f, 0.1f}), std::invalid_argument);
-  EXPECT_THROW(hw::bilateral_filter(out, in, BilateralParams{0, 4.0f, 0.1f}), std::invalid_argument);
-  EXPECT_THROW(hw::bilateral_filter(out, Image<float>(641, 8, 1.0f), BilateralParams{}), std::invalid_argument);
-  EXPECT_THROW(hw::bilateral_filter(out, in, BilateralParams{2, 4.0f, 0.005f}), std::invalid_argument);
+  EXPECT_THROW(hw::bilateral_filter(ctx, out, in, BilateralParams{3, 4.0f, 0.1f}), std::invalid_argument);
+  EXPECT_THROW(hw::bilateral_filter(ctx, out, in, BilateralParams{0, 4.0f, 0.1f}), std::invalid_argument);
+  EXPECT_THROW(hw::bilateral_filter(ctx, out, Image<float>(641, 8, 1.0f), BilateralParams{}), std::invalid_argument);
+  EXPECT_THROW(hw::bilateral_filter(ctx, out, in, BilateralParams{2, 4.0f, 0.005f}), std::invalid_argument);
 }
 
 }  // namespace

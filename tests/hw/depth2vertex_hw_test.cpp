@@ -15,13 +15,14 @@ namespace hf::test {
 namespace {
 
 TEST(Depth2VertexHw, MeetsTheThesisTargetOnLr2Frames) {
+  hw::HwContext ctx;  // this test's own hw buffers and counts
   for (bool noisy : {false, true}) {
     eval::KernelError total;
     for (const ImageFrame& f : image_frames()) {
       if (f.noisy != noisy) continue;
       for (int l = 0; l < kImageLevels; ++l) {
         Image<Vec3f> out;
-        ASSERT_NO_THROW(hw::depth2vertex(out, f.pyramid[l], f.K.level(l)));  // streams drained
+        ASSERT_NO_THROW(hw::depth2vertex(ctx, out, f.pyramid[l], f.K.level(l)));  // streams drained
         eval::merge(total, eval::compare_vertex(f.vertex[l], out));
       }
     }
@@ -39,10 +40,11 @@ TEST(Depth2VertexHw, MeetsTheThesisTargetOnLr2Frames) {
 }
 
 TEST(Depth2VertexHw, NoDepthGivesTheZeroPointExactly) {
+  hw::HwContext ctx;  // this test's own hw buffers and counts
   Image<float> depth(16, 8, 0.0f);
   depth(3, 2) = 1.0f;
   Image<Vec3f> out;
-  hw::depth2vertex(out, depth, Intrinsics{100.0f, 100.0f, 7.5f, 3.5f});
+  hw::depth2vertex(ctx, out, depth, Intrinsics{100.0f, 100.0f, 7.5f, 3.5f});
   for (int y = 0; y < 8; ++y)
     for (int x = 0; x < 16; ++x) {
       if (x == 3 && y == 2) continue;
@@ -54,11 +56,12 @@ TEST(Depth2VertexHw, NoDepthGivesTheZeroPointExactly) {
 }
 
 TEST(Depth2VertexHw, FrontoParallelPlaneBackProjectsToItsPixelRays) {
+  hw::HwContext ctx;  // this test's own hw buffers and counts
   // z = 2 m everywhere: v = 2 ((x - cx) / fx, (y - cy) / fy, 1), to coord_t's 15 um.
   const Intrinsics K{240.6f, 240.0f, 159.75f, 119.75f};
   const Image<float> depth(320, 240, 2.0f);
   Image<Vec3f> out;
-  hw::depth2vertex(out, depth, K);
+  hw::depth2vertex(ctx, out, depth, K);
   for (int y = 0; y < 240; y += 7)
     for (int x = 0; x < 320; x += 7) {
       EXPECT_NEAR(out(x, y).x, 2.0 * (x - K.cx) / K.fx, 2e-5) << x << ", " << y;
@@ -68,10 +71,11 @@ TEST(Depth2VertexHw, FrontoParallelPlaneBackProjectsToItsPixelRays) {
 }
 
 TEST(Depth2VertexHw, RejectsWhatTheDesignCannotDo) {
+  hw::HwContext ctx;  // this test's own hw buffers and counts
   Image<Vec3f> out;
-  EXPECT_THROW(hw::depth2vertex(out, Image<float>(8, 481, 1.0f), Intrinsics{100, 100, 4, 4}), std::invalid_argument);
-  EXPECT_THROW(hw::depth2vertex(out, Image<float>(8, 8, 1.0f), Intrinsics{0.5f, 100, 4, 4}), std::invalid_argument);
-  EXPECT_THROW(hw::depth2vertex(out, Image<float>(640, 8, 1.0f), Intrinsics{50, 100, 0, 4}), std::invalid_argument);
+  EXPECT_THROW(hw::depth2vertex(ctx, out, Image<float>(8, 481, 1.0f), Intrinsics{100, 100, 4, 4}), std::invalid_argument);
+  EXPECT_THROW(hw::depth2vertex(ctx, out, Image<float>(8, 8, 1.0f), Intrinsics{0.5f, 100, 4, 4}), std::invalid_argument);
+  EXPECT_THROW(hw::depth2vertex(ctx, out, Image<float>(640, 8, 1.0f), Intrinsics{50, 100, 0, 4}), std::invalid_argument);
 }
 
 }  // namespace

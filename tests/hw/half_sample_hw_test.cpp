@@ -14,13 +14,14 @@ namespace hf::test {
 namespace {
 
 TEST(HalfSampleHw, MeetsTheThesisTargetOnLr2Frames) {
+  hw::HwContext ctx;  // this test's own hw buffers and counts
   for (bool noisy : {false, true}) {
     eval::KernelError total;
     for (const ImageFrame& f : image_frames()) {
       if (f.noisy != noisy) continue;
       for (int l = 1; l < kImageLevels; ++l) {
         Image<float> out;
-        ASSERT_NO_THROW(hw::half_sample(out, f.pyramid[l - 1], HalfSampleParams{}));  // streams drained
+        ASSERT_NO_THROW(hw::half_sample(ctx, out, f.pyramid[l - 1], HalfSampleParams{}));  // streams drained
         eval::merge(total, eval::compare_depth(f.pyramid[l], out));
       }
     }
@@ -37,10 +38,11 @@ TEST(HalfSampleHw, MeetsTheThesisTargetOnLr2Frames) {
 }
 
 TEST(HalfSampleHw, ConstantImageStaysConstant) {
+  hw::HwContext ctx;  // this test's own hw buffers and counts
   for (int w : {2, 6, 8, 13, 320}) {
     const Image<float> in(w, 10, 2.25f);  // a multiple of hs_depth_t's step: exact
     Image<float> out;
-    hw::half_sample(out, in, HalfSampleParams{});
+    hw::half_sample(ctx, out, in, HalfSampleParams{});
     ASSERT_EQ(out.width, w / 2);
     ASSERT_EQ(out.height, 5);
     for (float v : out.data) ASSERT_EQ(v, 2.25f) << "width " << w;
@@ -48,6 +50,7 @@ TEST(HalfSampleHw, ConstantImageStaysConstant) {
 }
 
 TEST(HalfSampleHw, DividesByEachCount) {
+  hw::HwContext ctx;  // this test's own hw buffers and counts
   // One 2x2 block per count: top-left 1.0 m, the others near (kept) or 1 m away (dropped).
   const float far = 2.0f;
   const float blocks[4][4] = {{1.0f, far, far, far},         // count 1
@@ -63,7 +66,7 @@ TEST(HalfSampleHw, DividesByEachCount) {
   }
   Image<float> ref, out;
   ref::half_sample(ref, in, HalfSampleParams{});
-  hw::half_sample(out, in, HalfSampleParams{});
+  hw::half_sample(ctx, out, in, HalfSampleParams{});
   EXPECT_EQ(out(0, 0), 1.0f);
   EXPECT_EQ(out(1, 0), 1.125f);
   EXPECT_NEAR(out(2, 0), (1.0 + 1.25 + 1.125) / 3, 1e-6);  // x (1/3) in fixed point
@@ -72,19 +75,21 @@ TEST(HalfSampleHw, DividesByEachCount) {
 }
 
 TEST(HalfSampleHw, OddSizesDropTheLastRowAndColumnAsRef) {
+  hw::HwContext ctx;  // this test's own hw buffers and counts
   Image<float> in(7, 5);
   for (size_t i = 0; i < in.data.size(); ++i) in.data[i] = 1.0f + 0.0625f * static_cast<float>(i % 5);
   Image<float> ref, out;
   ref::half_sample(ref, in, HalfSampleParams{});
-  hw::half_sample(out, in, HalfSampleParams{});
+  hw::half_sample(ctx, out, in, HalfSampleParams{});
   ASSERT_EQ(out.width, ref.width);
   ASSERT_EQ(out.height, ref.height);
   for (size_t i = 0; i < out.data.size(); ++i) EXPECT_NEAR(out.data[i], ref.data[i], 1e-6) << i;
 }
 
 TEST(HalfSampleHw, RejectsImagesBeyondTheDesign) {
+  hw::HwContext ctx;  // this test's own hw buffers and counts
   Image<float> out;
-  EXPECT_THROW(hw::half_sample(out, Image<float>(644, 4, 1.0f), HalfSampleParams{}), std::invalid_argument);
+  EXPECT_THROW(hw::half_sample(ctx, out, Image<float>(644, 4, 1.0f), HalfSampleParams{}), std::invalid_argument);
 }
 
 }  // namespace

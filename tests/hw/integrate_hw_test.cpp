@@ -40,22 +40,23 @@ class IntegrateHwOnRealFrames : public ::testing::TestWithParam<bool> {};
 // a large relative error; the weight mismatches are the same boundary voxels and voxels with
 // sdf at -mu. Bounds: the target, then the measured values with a 2-3x margin.
 TEST_P(IntegrateHwOnRealFrames, MatchesRef) {
+  hw::HwContext ctx;  // this test's own hw buffers and counts
   const bool noisy = GetParam();
   const DepthSequence seq = make_sequence(noisy);
   Volume by_ref(kRes, kSize), by_hw(kRes, kSize);
   double ref_ms = 0, hw_ms = 0;
-  const hw::HwCounters before = hw::counters();
+  const hw::HwCounters before = ctx.counters;
   for (int i = 0; i < kFrames; ++i) {
     auto t0 = std::chrono::steady_clock::now();
     ref::integrate(by_ref, seq.depth[i], seq.K, seq.pose[i], IntegrateParams{});
     auto t1 = std::chrono::steady_clock::now();
-    hw::integrate(by_hw, seq.depth[i], seq.K, seq.pose[i], IntegrateParams{});
+    hw::integrate(ctx, by_hw, seq.depth[i], seq.K, seq.pose[i], IntegrateParams{});
     auto t2 = std::chrono::steady_clock::now();
     ref_ms += std::chrono::duration<double, std::milli>(t1 - t0).count();
     hw_ms += std::chrono::duration<double, std::milli>(t2 - t1).count();
   }
-  const uint64_t visited = hw::counters().integrate_voxels - before.integrate_voxels;
-  EXPECT_EQ(hw::counters().calls[static_cast<int>(Kernel::integrate)] -
+  const uint64_t visited = ctx.counters.integrate_voxels - before.integrate_voxels;
+  EXPECT_EQ(ctx.counters.calls[static_cast<int>(Kernel::integrate)] -
                 before.calls[static_cast<int>(Kernel::integrate)],
             static_cast<uint64_t>(kFrames));
   EXPECT_GT(visited, 0u);
@@ -81,6 +82,7 @@ INSTANTIATE_TEST_SUITE_P(Noise, IntegrateHwOnRealFrames, ::testing::Bool(),
 // sdf = (2 - z) sqrt(1 + (x/z)^2 + (y/z)^2), within the packing step; no voxel behind 2 m + mu
 // or outside the field of view is touched, and the weights equal ref's everywhere.
 TEST(IntegrateHw, PlaneMatchesTheTsdfDefinition) {
+  hw::HwContext ctx;  // this test's own hw buffers and counts
   const int n = 128;
   const float size = 4.0f;
   Volume vol(n, size), by_ref(n, size);
@@ -89,7 +91,7 @@ TEST(IntegrateHw, PlaneMatchesTheTsdfDefinition) {
   Pose pose = Pose::Identity();
   pose(0, 3) = pose(1, 3) = 2.0f;
   const IntegrateParams p{};
-  hw::integrate(vol, depth, K, pose, p);
+  hw::integrate(ctx, vol, depth, K, pose, p);
   ref::integrate(by_ref, depth, K, pose, p);
   const float vs = size / n;
   size_t updated = 0;
@@ -113,10 +115,11 @@ TEST(IntegrateHw, PlaneMatchesTheTsdfDefinition) {
 }
 
 TEST(IntegrateHw, RejectsSizesBeyondTheDesign) {
+  hw::HwContext ctx;  // this test's own hw buffers and counts
   Volume ok(8, 1.0f);
   const Image<float> wide(641, 2, 1.0f), tall(2, 481, 1.0f);
-  EXPECT_THROW(hw::integrate(ok, tall, k320(), Pose::Identity(), IntegrateParams{}), std::invalid_argument);
-  EXPECT_THROW(hw::integrate(ok, wide, k320(), Pose::Identity(), IntegrateParams{}), std::invalid_argument);
+  EXPECT_THROW(hw::integrate(ctx, ok, tall, k320(), Pose::Identity(), IntegrateParams{}), std::invalid_argument);
+  EXPECT_THROW(hw::integrate(ctx, ok, wide, k320(), Pose::Identity(), IntegrateParams{}), std::invalid_argument);
 }
 
 }  // namespace

@@ -68,10 +68,16 @@ Maps cast_ref(const Volume& vol, const Intrinsics& K, const Pose& pose, int w = 
   return m;
 }
 
-Maps cast_hw(const Volume& vol, const Intrinsics& K, const Pose& pose, int w = kW, int h = kH) {
+Maps cast_hw(hw::HwContext& ctx, const Volume& vol, const Intrinsics& K, const Pose& pose, int w = kW, int h = kH) {
   Maps m;
-  hw::raycast(m.vertex, m.normal, w, h, vol, K, pose, {});
+  hw::raycast(ctx, m.vertex, m.normal, w, h, vol, K, pose, {});
   return m;
+}
+
+/// The same in a context of its own, for tests that read no counts.
+Maps cast_hw(const Volume& vol, const Intrinsics& K, const Pose& pose, int w = kW, int h = kH) {
+  hw::HwContext ctx;
+  return cast_hw(ctx, vol, K, pose, w, h);
 }
 
 /// Pixels with a valid normal; every other pixel must hold vertex 0 (ref's miss), except a hit
@@ -93,12 +99,13 @@ class RaycastHwReal : public ::testing::TestWithParam<bool> {};
 
 // Measured (4 frames into 256^3 over 8 m, poses of frames 0 and 24, 320x240): see the bounds.
 TEST_P(RaycastHwReal, MatchesRefFromRealPoses) {
+  hw::HwContext ctx;  // this test's own hw buffers and counts
   const RealVolume& rv = real_volume(GetParam());
   for (int f : {0, kFrames - 1}) {
     SCOPED_TRACE("pose of frame " + std::to_string(f * kFrameStride));
     const Maps ref = cast_ref(*rv.vol, rv.K, rv.pose[f]);
-    hw::reset_counters();
-    const Maps hw = cast_hw(*rv.vol, rv.K, rv.pose[f]);
+    ctx.reset_counters();
+    const Maps hw = cast_hw(ctx, *rv.vol, rv.K, rv.pose[f]);
     int ref_odd = 0, hw_odd = 0;
     const int ref_hits = count_hits(ref, &ref_odd), hw_hits = count_hits(hw, &hw_odd);
     EXPECT_EQ(hw_odd, ref_odd) << "invalid normals with a vertex (vanished gradients)";
@@ -111,8 +118,8 @@ TEST_P(RaycastHwReal, MatchesRefFromRealPoses) {
                 static_cast<unsigned long long>(ev.validity_mismatches), static_cast<unsigned long long>(ev.elements),
                 en.mean_rel_error_pct, en.max_abs_error, static_cast<unsigned long long>(en.validity_mismatches),
                 static_cast<unsigned long long>(en.elements),
-                static_cast<unsigned long long>(hw::counters().raycast_steps),
-                static_cast<unsigned long long>(hw::counters().raycast_brick_fetches));
+                static_cast<unsigned long long>(ctx.counters.raycast_steps),
+                static_cast<unsigned long long>(ctx.counters.raycast_brick_fetches));
     EXPECT_GT(ev.elements, static_cast<uint64_t>(kW * kH / 2));
     EXPECT_LT(ev.mean_rel_error_pct, 1e-6);  // measured <= 2.0e-8 %
     EXPECT_LT(en.mean_rel_error_pct, 1e-4);  // measured <= 9.4e-6 %
@@ -128,9 +135,9 @@ TEST_P(RaycastHwReal, MatchesRefFromRealPoses) {
       EXPECT_LE(en.validity_mismatches, static_cast<uint64_t>(kW * kH / 1000));
     }
     // The counters the cost model reads.
-    EXPECT_EQ(hw::counters().calls[static_cast<int>(Kernel::raycast)], 1u);
-    EXPECT_GT(hw::counters().raycast_steps, static_cast<uint64_t>(kW * kH));
-    EXPECT_GT(hw::counters().raycast_brick_fetches, 100u);  // measured 1567-1739 per frame
+    EXPECT_EQ(ctx.counters.calls[static_cast<int>(Kernel::raycast)], 1u);
+    EXPECT_GT(ctx.counters.raycast_steps, static_cast<uint64_t>(kW * kH));
+    EXPECT_GT(ctx.counters.raycast_brick_fetches, 100u);  // measured 1567-1739 per frame
   }
 }
 
@@ -198,23 +205,25 @@ TEST(RaycastHw, MatchesRefOnPartialBricksFromOutside) {
 }
 
 TEST(RaycastHw, EmptyVolumeGivesNoHits) {
+  hw::HwContext ctx;  // this test's own hw buffers and counts
   const Volume vol(64, 4.0f);
   Pose cam = Pose::Identity();
   cam(0, 3) = 2;
   cam(1, 3) = 2;
-  hw::reset_counters();
-  const Maps hw = cast_hw(vol, {240.0f, 240.0f, 159.5f, 119.5f}, cam);
+  ctx.reset_counters();
+  const Maps hw = cast_hw(ctx, vol, {240.0f, 240.0f, 159.5f, 119.5f}, cam);
   int odd = 0;
   EXPECT_EQ(count_hits(hw, &odd), 0);
   EXPECT_EQ(odd, 0) << "misses are vertex 0";
-  EXPECT_EQ(hw::counters().raycast_brick_fetches, 0u) << "every brick is empty: nothing to fetch";
+  EXPECT_EQ(ctx.counters.raycast_brick_fetches, 0u) << "every brick is empty: nothing to fetch";
 }
 
 TEST(RaycastHw, RejectsSizesBeyondTheDesign) {
+  hw::HwContext ctx;  // this test's own hw buffers and counts
   const Volume vol(16, 1.0f);
   Image<Vec3f> v, n;
-  EXPECT_THROW(hw::raycast(v, n, 641, 10, vol, {240, 240, 320, 5}, Pose::Identity(), {}), std::invalid_argument);
-  EXPECT_THROW(hw::raycast(v, n, 10, 481, vol, {240, 240, 5, 240}, Pose::Identity(), {}), std::invalid_argument);
+  EXPECT_THROW(hw::raycast(ctx, v, n, 641, 10, vol, {240, 240, 320, 5}, Pose::Identity(), {}), std::invalid_argument);
+  EXPECT_THROW(hw::raycast(ctx, v, n, 10, 481, vol, {240, 240, 5, 240}, Pose::Identity(), {}), std::invalid_argument);
 }
 
 /// C-sim time against ref on the thesis's frame (printed; bounded loosely so a slow machine passes).
@@ -234,12 +243,13 @@ TEST(RaycastHw, CsimTimeAgainstRef) {
 
 /// The cost model from the C-simulation's counts of a real frame (thesis configuration).
 TEST(RaycastHw, CostModelFromCsimCounts) {
+  hw::HwContext ctx;  // this test's own hw buffers and counts
   const RealVolume& rv = real_volume(true);
-  hw::reset_counters();
-  cast_hw(*rv.vol, rv.K, rv.pose.back());
+  ctx.reset_counters();
+  cast_hw(ctx, *rv.vol, rv.K, rv.pose.back());
   eval::HwCostInputs in;  // 640x480 / 2, 256^3
-  in.raycast_steps_per_frame = static_cast<double>(hw::counters().raycast_steps);
-  in.raycast_brick_fetches_per_frame = static_cast<double>(hw::counters().raycast_brick_fetches);
+  in.raycast_steps_per_frame = static_cast<double>(ctx.counters.raycast_steps);
+  in.raycast_brick_fetches_per_frame = static_cast<double>(ctx.counters.raycast_brick_fetches);
   const eval::HwCostEstimate e = eval::hw_cost_raycast(in);
   std::printf("[ raycast hw ] cost: %.0f cycles = %.1f ms at 100 MHz; %s\n", e.cycles, e.ms, e.formula.c_str());
   EXPECT_EQ(e.kernel, "raycast");

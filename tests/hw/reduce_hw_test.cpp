@@ -19,6 +19,7 @@ namespace {
 // rounding to 5.8e-11 remains, the accumulation is exact); the four counts are exact.
 // Bounds: 5e-5 % and 5e-6 absolute.
 TEST(ReduceHw, MatchesRefOnRealFrames) {
+  hw::HwContext ctx;  // this test's own hw buffers and counts
   double worst_mean = 0, worst_abs = 0;
   for (const TrackFramePair& p : track_pairs()) {
     for (int l = 0; l < 3; ++l) {
@@ -29,7 +30,7 @@ TEST(ReduceHw, MatchesRefOnRealFrames) {
         ReduceSums want, got;
         ref::reduce(want, t);
         got.v.fill(-1.0);
-        hw::reduce(got, t);
+        hw::reduce(ctx, got, t);
         const eval::KernelError e = eval::compare_reduce(want, got);
         EXPECT_LE(e.mean_rel_error_pct, 5e-5);
         EXPECT_LE(e.max_abs_error, 5e-6);
@@ -45,6 +46,7 @@ TEST(ReduceHw, MatchesRefOnRealFrames) {
 // Analytic: n identical inliers (e = 0.05, J = (0.6, 0, -0.8, 3, -4, 12)) and one failure of each
 // kind; the sums are n times the products, exactly representable up to the inputs' rounding.
 TEST(ReduceHw, AnalyticSums) {
+  hw::HwContext ctx;  // this test's own hw buffers and counts
   Image<TrackData> t(64, 48);
   TrackData in;
   in.result = 1;
@@ -57,7 +59,7 @@ TEST(ReduceHw, AnalyticSums) {
   t.data[2].result = -2;
   t.data[3].result = -1;
   ReduceSums got;
-  hw::reduce(got, t);
+  hw::reduce(ctx, got, t);
   const double n = t.size() - 4;
   double a[7] = {in.error};
   for (int k = 0; k < 6; ++k) a[1 + k] = J[k];
@@ -73,6 +75,7 @@ TEST(ReduceHw, AnalyticSums) {
 // The widest sums of the design's largest frame (640x480, every pixel an inlier with |J| at the
 // input range's edge, 16 m) do not overflow the accumulators (hw_types.hpp's derivation).
 TEST(ReduceHw, LargestFrameDoesNotOverflow) {
+  hw::HwContext ctx;  // this test's own hw buffers and counts
   Image<TrackData> t(640, 480);
   TrackData in;
   in.result = 1;
@@ -82,7 +85,7 @@ TEST(ReduceHw, LargestFrameDoesNotOverflow) {
   for (TrackData& d : t.data) d = in;
   ReduceSums want, got;
   ref::reduce(want, t);
-  hw::reduce(got, t);
+  hw::reduce(ctx, got, t);
   const eval::KernelError e = eval::compare_reduce(want, got);
   EXPECT_LE(e.mean_rel_error_pct, 1e-5);
   EXPECT_EQ(got.v[27], 640.0 * 480 * 256);

@@ -33,6 +33,7 @@ std::string name(const TrackFramePair& p, int level) {
 // come from projections within ~1e-4 px of a half pixel, where ref's float u and the fixed-point
 // u pick neighbouring model pixels, and from the -4 / -5 thresholds.
 TEST(TrackHw, MatchesRefOnRealFrames) {
+  hw::HwContext ctx;  // this test's own hw buffers and counts
   uint64_t lookups = 0, misses = 0, worst_mismatch = 0, elements = 0;
   double weighted_mean = 0, worst_mean = 0, worst_abs = 0;
   for (const TrackFramePair& p : track_pairs()) {
@@ -42,7 +43,7 @@ TEST(TrackHw, MatchesRefOnRealFrames) {
         ref::track(want, p.level[l].vertex, p.level[l].normal, p.model_vertex, p.model_normal, pose, p.model_pose,
                    p.K, TrackParams{});
         hw::TrackMissStats s;
-        hw::track_with_window(got, p.level[l].vertex, p.level[l].normal, p.model_vertex, p.model_normal, pose,
+        hw::track_with_window(ctx, got, p.level[l].vertex, p.level[l].normal, p.model_vertex, p.model_normal, pose,
                               p.model_pose, p.K, TrackParams{}, hw::kTrackDefaultDy, &s);
         lookups += s.lookups;
         misses += s.misses;
@@ -73,12 +74,13 @@ TEST(TrackHw, MatchesRefOnRealFrames) {
 // onto itself, so ref and hw give the same codes and an error of zero up to rounding (ref's is
 // the float rounding of the world transform, < 1e-6 m).
 TEST(TrackHw, IdenticalMapsGiveZeroError) {
+  hw::HwContext ctx;  // this test's own hw buffers and counts
   const TrackFramePair& p = track_pairs().front();
   Image<Vec3f> mv = p.level[0].vertex, mn = p.level[0].normal;
   to_world(mv, mn, p.true_pose.cast<double>());
   Image<TrackData> want, got;
   ref::track(want, p.level[0].vertex, p.level[0].normal, mv, mn, p.true_pose, p.true_pose, p.K, TrackParams{});
-  hw::track(got, p.level[0].vertex, p.level[0].normal, mv, mn, p.true_pose, p.true_pose, p.K, TrackParams{});
+  hw::track(ctx, got, p.level[0].vertex, p.level[0].normal, mv, mn, p.true_pose, p.true_pose, p.K, TrackParams{});
   size_t inliers = 0;
   for (size_t i = 0; i < got.size(); ++i) {
     ASSERT_EQ(got.data[i].result, want.data[i].result) << "pixel " << i;
@@ -94,17 +96,18 @@ TEST(TrackHw, IdenticalMapsGiveZeroError) {
 // projects where the model saw it) with a small window: many projections land outside it. Each is counted (the call's stats and counters()) and its pixel
 // is invalid (-3); every other pixel is what the never-missing window gives.
 TEST(TrackHw, ScratchpadMissesAreCountedAndInvalid) {
+  hw::HwContext ctx;  // this test's own hw buffers and counts
   static const std::vector<TrackFramePair> far = make_track_pairs(true, {0}, 40);
   const TrackFramePair& p = far.front();
   Image<TrackData> small, wide, want;
   hw::TrackMissStats s_small, s_wide;
-  const hw::HwCounters before = hw::counters();
-  hw::track_with_window(small, p.level[0].vertex, p.level[0].normal, p.model_vertex, p.model_normal, p.true_pose,
+  const hw::HwCounters before = ctx.counters;
+  hw::track_with_window(ctx, small, p.level[0].vertex, p.level[0].normal, p.model_vertex, p.model_normal, p.true_pose,
                         p.model_pose, p.K, TrackParams{}, 3, &s_small);
-  EXPECT_EQ(hw::counters().track_scratchpad_misses - before.track_scratchpad_misses, s_small.misses);
-  EXPECT_EQ(hw::counters().track_lookups - before.track_lookups, s_small.lookups);
-  EXPECT_EQ(hw::counters().calls[static_cast<int>(Kernel::track)] - before.calls[static_cast<int>(Kernel::track)], 1u);
-  hw::track_with_window(wide, p.level[0].vertex, p.level[0].normal, p.model_vertex, p.model_normal, p.true_pose,
+  EXPECT_EQ(ctx.counters.track_scratchpad_misses - before.track_scratchpad_misses, s_small.misses);
+  EXPECT_EQ(ctx.counters.track_lookups - before.track_lookups, s_small.lookups);
+  EXPECT_EQ(ctx.counters.calls[static_cast<int>(Kernel::track)] - before.calls[static_cast<int>(Kernel::track)], 1u);
+  hw::track_with_window(ctx, wide, p.level[0].vertex, p.level[0].normal, p.model_vertex, p.model_normal, p.true_pose,
                         p.model_pose, p.K, TrackParams{}, hw::kTrackWideMaxDy, &s_wide);
   EXPECT_EQ(s_wide.misses, 0u);
   EXPECT_EQ(s_wide.lookups, s_small.lookups);
@@ -130,11 +133,12 @@ TEST(TrackHw, ScratchpadMissesAreCountedAndInvalid) {
 
 // hw::track is the default window.
 TEST(TrackHw, DefaultWindowIsTwentyRows) {
+  hw::HwContext ctx;  // this test's own hw buffers and counts
   const TrackFramePair& p = track_pairs().back();
   Image<TrackData> a, b;
-  hw::track(a, p.level[1].vertex, p.level[1].normal, p.model_vertex, p.model_normal, p.true_pose, p.model_pose, p.K,
+  hw::track(ctx, a, p.level[1].vertex, p.level[1].normal, p.model_vertex, p.model_normal, p.true_pose, p.model_pose, p.K,
             TrackParams{});
-  hw::track_with_window(b, p.level[1].vertex, p.level[1].normal, p.model_vertex, p.model_normal, p.true_pose,
+  hw::track_with_window(ctx, b, p.level[1].vertex, p.level[1].normal, p.model_vertex, p.model_normal, p.true_pose,
                         p.model_pose, p.K, TrackParams{}, 20);
   for (size_t i = 0; i < a.size(); ++i) {
     ASSERT_EQ(a.data[i].result, b.data[i].result);
@@ -143,11 +147,12 @@ TEST(TrackHw, DefaultWindowIsTwentyRows) {
 }
 
 TEST(TrackHw, RejectsSizesBeyondTheDesign) {
+  hw::HwContext ctx;  // this test's own hw buffers and counts
   const Image<Vec3f> big(641, 10, Vec3f{0, 0, 0}), ok(16, 8, Vec3f{0, 0, 0});
   Image<TrackData> out;
-  EXPECT_THROW(hw::track(out, big, big, ok, ok, Pose::Identity(), Pose::Identity(), k320(), TrackParams{}),
+  EXPECT_THROW(hw::track(ctx, out, big, big, ok, ok, Pose::Identity(), Pose::Identity(), k320(), TrackParams{}),
                std::invalid_argument);
-  EXPECT_THROW(hw::track_with_window(out, ok, ok, ok, ok, Pose::Identity(), Pose::Identity(), k320(), TrackParams{},
+  EXPECT_THROW(hw::track_with_window(ctx, out, ok, ok, ok, ok, Pose::Identity(), Pose::Identity(), k320(), TrackParams{},
                                      hw::kTrackWideMaxDy + 1),
                std::invalid_argument);
 }
@@ -155,6 +160,7 @@ TEST(TrackHw, RejectsSizesBeyondTheDesign) {
 // Every driver checks its streams after the top returns (StreamHygiene): a stream left holding
 // data is an error naming the kernel, and a read from an empty stream throws inside the call.
 TEST(TrackHw, StreamHygieneCatchesLeftoversAndEmptyReads) {
+  hw::HwContext ctx;  // this test's own hw buffers and counts
   hw::StreamHygiene h("track");
   {
     hls::stream<hw::TrackWord> s("leftover");
@@ -171,7 +177,7 @@ TEST(TrackHw, StreamHygieneCatchesLeftoversAndEmptyReads) {
   hw::StreamHygiene clean("track");
   Image<TrackData> got;
   const TrackFramePair& fp = track_pairs().front();
-  hw::track(got, fp.level[2].vertex, fp.level[2].normal, fp.model_vertex, fp.model_normal, fp.true_pose,
+  hw::track(ctx, got, fp.level[2].vertex, fp.level[2].normal, fp.model_vertex, fp.model_normal, fp.true_pose,
             fp.model_pose, fp.K, TrackParams{});
   EXPECT_NO_THROW(clean.check());
 }

@@ -22,13 +22,14 @@ bool bitwise_equal(const Image<Vec3f>& a, const Image<Vec3f>& b) {
 }
 
 TEST(Vertex2NormalHw, EqualsRefOnLr2Frames) {
+  hw::HwContext ctx;  // this test's own hw buffers and counts
   for (bool noisy : {false, true}) {
     eval::KernelError total;
     for (const ImageFrame& f : image_frames()) {
       if (f.noisy != noisy) continue;
       for (int l = 0; l < kImageLevels; ++l) {
         Image<Vec3f> out;
-        ASSERT_NO_THROW(hw::vertex2normal(out, f.vertex[l]));  // streams drained
+        ASSERT_NO_THROW(hw::vertex2normal(ctx, out, f.vertex[l]));  // streams drained
         eval::merge(total, eval::compare_normal(f.normal[l], out));
         EXPECT_TRUE(bitwise_equal(out, f.normal[l])) << f.name() << ", level " << l;
       }
@@ -44,6 +45,7 @@ TEST(Vertex2NormalHw, EqualsRefOnLr2Frames) {
 }
 
 TEST(Vertex2NormalHw, TiltedPlaneHasOneNormalEverywhere) {
+  hw::HwContext ctx;  // this test's own hw buffers and counts
   // z = 2 + 0.5 x_m: every pixel's normal is normalize(-0.5, 0, 1) up to sign convention,
   // including the clamped border (one-sided differences on a plane are still in the plane).
   const int w = 40, h = 30;
@@ -55,7 +57,7 @@ TEST(Vertex2NormalHw, TiltedPlaneHasOneNormalEverywhere) {
     }
   Image<Vec3f> ref, out;
   ref::vertex2normal(ref, v);
-  hw::vertex2normal(out, v);
+  hw::vertex2normal(ctx, out, v);
   EXPECT_TRUE(bitwise_equal(ref, out));
   const double n = std::sqrt(1.25);
   for (int y = 0; y < h; ++y)
@@ -68,13 +70,14 @@ TEST(Vertex2NormalHw, TiltedPlaneHasOneNormalEverywhere) {
 }
 
 TEST(Vertex2NormalHw, AHoleInvalidatesItselfAndItsFourNeighbours) {
+  hw::HwContext ctx;  // this test's own hw buffers and counts
   Image<Vec3f> v(9, 9);
   for (int y = 0; y < 9; ++y)
     for (int x = 0; x < 9; ++x) v(x, y) = Vec3f{0.01f * x, 0.01f * y, 1.0f};
   v(4, 4) = Vec3f{0, 0, 0};
   Image<Vec3f> ref, out;
   ref::vertex2normal(ref, v);
-  hw::vertex2normal(out, v);
+  hw::vertex2normal(ctx, out, v);
   EXPECT_TRUE(bitwise_equal(ref, out));
   for (int y = 0; y < 9; ++y)
     for (int x = 0; x < 9; ++x) {
@@ -84,8 +87,9 @@ TEST(Vertex2NormalHw, AHoleInvalidatesItselfAndItsFourNeighbours) {
 }
 
 TEST(Vertex2NormalHw, RejectsImagesBeyondTheDesign) {
+  hw::HwContext ctx;  // this test's own hw buffers and counts
   Image<Vec3f> out;
-  EXPECT_THROW(hw::vertex2normal(out, Image<Vec3f>(641, 2)), std::invalid_argument);
+  EXPECT_THROW(hw::vertex2normal(ctx, out, Image<Vec3f>(641, 2)), std::invalid_argument);
 }
 
 }  // namespace

@@ -15,6 +15,7 @@ namespace {
 struct RunResult {
   Trajectory trajectory;
   int tracked = 0, track_attempts_after_bootstrap = 0, tracked_after_bootstrap = 0;
+  hw::HwCounters hw_counts;  ///< the pipeline's own hw context after the run
 };
 
 RunResult run_frames(io::Dataset& data, Config cfg, size_t n, Schedule schedule = Schedule::ref) {
@@ -32,6 +33,7 @@ RunResult run_frames(io::Dataset& data, Config cfg, size_t n, Schedule schedule 
       r.tracked_after_bootstrap += fr.track.ok;
     }
   }
+  r.hw_counts = p.hw_context().counters;
   return r;
 }
 
@@ -120,6 +122,10 @@ TEST(Pipeline, HwScheduleTracksLikeRef) {
   const RunResult& ref = default_noisy_run(Schedule::ref);
   const RunResult& hw = default_noisy_run(Schedule::hw);
   EXPECT_GE(hw.tracked, ref.tracked);
+  // The counts are the pipeline's own: one mm2m_sample per frame in hw, nothing from ref's run.
+  EXPECT_EQ(hw.hw_counts.calls[static_cast<int>(Kernel::mm2m_sample)], 240u);
+  EXPECT_GT(hw.hw_counts.raycast_steps, 0u);
+  EXPECT_EQ(ref.hw_counts.calls[static_cast<int>(Kernel::mm2m_sample)], 0u);
   const double ref_ate = ate_rmse(ref), hw_ate = ate_rmse(hw);
   EXPECT_NEAR(hw_ate, ref_ate, 0.10 * ref_ate) << "ref " << ref_ate << " m, hw " << hw_ate << " m";
 }

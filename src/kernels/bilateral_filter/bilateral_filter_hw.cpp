@@ -14,7 +14,8 @@ namespace hf::hw {
 
 const char* range_exp_name(RangeExp e) { return e == RangeExp::exact ? "exact exp" : "piecewise-linear exp"; }
 
-void bilateral_filter_variant(Image<float>& out, const Image<float>& in, const BilateralParams& p, RangeExp e) {
+void bilateral_filter_variant(HwContext& ctx, Image<float>& out, const Image<float>& in, const BilateralParams& p,
+                              RangeExp e) {
   if (p.radius != 1 && p.radius != 2)
     throw std::invalid_argument("hw bilateral_filter: radius " + std::to_string(p.radius) +
                                 " has no design (built: 1 for 3x3, 2 for 5x5)");
@@ -34,11 +35,11 @@ void bilateral_filter_variant(Image<float>& out, const Image<float>& in, const B
   StreamHygiene h("bilateral_filter");
   top(in.data.data(), out.data.data(), in.height, in.width, p.gaussian_delta, p.e_delta_m);
   h.check();
-  counters().calls[static_cast<int>(Kernel::bilateral_filter)]++;
+  ctx.counters.calls[static_cast<int>(Kernel::bilateral_filter)]++;
 }
 
-void bilateral_filter(Image<float>& out, const Image<float>& in, const BilateralParams& p) {
-  bilateral_filter_variant(out, in, p, kBilateralDefaultRangeExp);
+void bilateral_filter(HwContext& ctx, Image<float>& out, const Image<float>& in, const BilateralParams& p) {
+  bilateral_filter_variant(ctx, out, in, p, kBilateralDefaultRangeExp);
 }
 
 }  // namespace hf::hw

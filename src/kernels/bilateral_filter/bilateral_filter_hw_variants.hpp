@@ -2,9 +2,11 @@
 // The hw bilateral_filter's design variants (thesis figure 4.5), for the accuracy table: window
 // size from BilateralParams::radius (1: 3x3, 2: 5x5), range weight chosen here. hw::bilateral_filter
 // runs kBilateralDefaultRangeExp.
+#include "hlsfusion/hw_context.hpp"
 #include "hlsfusion/kernels.hpp"
 
-namespace hf::hw {
+namespace hf {
+namespace hw {
 
 enum class RangeExp {
   exact,  ///< exp(-u) by the HLS exp core
@@ -18,6 +20,8 @@ const char* range_exp_name(RangeExp e);
 
 /// hw::bilateral_filter with the given range weight. radius other than 1 or 2 (no design built):
 /// std::invalid_argument.
-void bilateral_filter_variant(Image<float>& out, const Image<float>& in, const BilateralParams& p, RangeExp e);
+void bilateral_filter_variant(HwContext& ctx, Image<float>& out, const Image<float>& in, const BilateralParams& p,
+                              RangeExp e);
 
-}  // namespace hf::hw
+}  // namespace hw
+}  // namespace hf

@@ -9,12 +9,13 @@
 #include "kernels/depth2vertex/depth2vertex_top.hpp"
 #include "hw/word_pack.hpp"
 #include "kernels/hw.hpp"
+#include "kernels/hw_scratch.hpp"
 #include "kernels/hw_driver_util.hpp"
 #include "kernels/input_checks.hpp"
 
 namespace hf::hw {
 
-void depth2vertex(Image<Vec3f>& out, const Image<float>& depth, const Intrinsics& K) {
+void depth2vertex(HwContext& ctx, Image<Vec3f>& out, const Image<float>& depth, const Intrinsics& K) {
   check_max("depth2vertex", "width", depth.width, kDepth2VertexMaxCols);
   check_max("depth2vertex", "height", depth.height, kDepth2VertexMaxRows);
   check_image_shape("hw depth2vertex", "depth image", depth);
@@ -30,13 +31,13 @@ void depth2vertex(Image<Vec3f>& out, const Image<float>& depth, const Intrinsics
   out.resize(depth.width, depth.height);
   if (out.empty()) return;
 
-  static thread_local std::vector<ap_uint<128> > obuf;
+  std::vector<ap_uint<128> >& obuf = ctx.scratch().words_out;
   obuf.resize(depth.size());
   StreamHygiene h("depth2vertex");
   depth2vertex_top(depth.data.data(), obuf.data(), depth.height, depth.width, K.fx, K.fy, K.cx, K.cy);
   h.check();
   for (size_t i = 0; i < obuf.size(); ++i) out.data[i] = unpack_point(obuf[i]);
-  counters().calls[static_cast<int>(Kernel::depth2vertex)]++;
+  ctx.counters.calls[static_cast<int>(Kernel::depth2vertex)]++;
 }
 
 }  // namespace hf::hw

@@ -7,12 +7,13 @@
 #include "kernels/half_sample/half_sample_top.hpp"
 #include "kernels/half_sample/half_sample_hw.hpp"
 #include "kernels/hw.hpp"
+#include "kernels/hw_scratch.hpp"
 #include "kernels/hw_driver_util.hpp"
 #include "kernels/input_checks.hpp"
 
 namespace hf::hw {
 
-void half_sample(Image<float>& out, const Image<float>& in, const HalfSampleParams& p) {
+void half_sample(HwContext& ctx, Image<float>& out, const Image<float>& in, const HalfSampleParams& p) {
   check_max("half_sample", "width", in.width, kHalfSampleMaxCols);
   check_max("half_sample", "height", in.height, kHalfSampleMaxRows);
   check_image_shape("hw half_sample", "depth image", in);
@@ -20,8 +21,8 @@ void half_sample(Image<float>& out, const Image<float>& in, const HalfSamplePara
   if (out.empty()) return;
 
   const int words = half_sample_words(in.width);
-  static thread_local std::vector<ap_uint<128> > ibuf;
-  static thread_local std::vector<ap_uint<64> > obuf;
+  std::vector<ap_uint<128> >& ibuf = ctx.scratch().words_in;
+  std::vector<ap_uint<64> >& obuf = ctx.scratch().half_words_out;
   ibuf.resize(static_cast<size_t>(in.height) * words);
   obuf.resize(static_cast<size_t>(out.height) * words);
   for (int y = 0; y < in.height; ++y)
@@ -41,7 +42,7 @@ void half_sample(Image<float>& out, const Image<float>& in, const HalfSamplePara
   for (int y = 0; y < out.height; ++y)
     for (int x = 0; x < out.width; ++x)
       out(x, y) = get_float_lane(obuf[static_cast<size_t>(y) * words + x / kHalfSampleOutLanes], x % kHalfSampleOutLanes);
-  counters().calls[static_cast<int>(Kernel::half_sample)]++;
+  ctx.counters.calls[static_cast<int>(Kernel::half_sample)]++;
 }
 
 }  // namespace hf::hw

@@ -10,6 +10,7 @@
 
 #include "kernels/integrate/integrate_top.hpp"
 #include "kernels/hw.hpp"
+#include "kernels/hw_scratch.hpp"
 #include "kernels/hw_driver_util.hpp"
 #include "kernels/input_checks.hpp"
 
@@ -32,19 +33,19 @@ void to_array(float (&m)[12], const Rigid<float>& r) {
 
 }  // namespace
 
-void integrate(Volume& vol, const Image<float>& depth, const Intrinsics& K, const Pose& pose,
+void integrate(HwContext& ctx, Volume& vol, const Image<float>& depth, const Intrinsics& K, const Pose& pose,
                const IntegrateParams& p) {
   check_volume_shape("hw integrate", vol);
   check_image_shape("hw integrate", "depth image", depth);
   check_max("integrate", "width", depth.width, kIntegrateMaxCols);
   check_max("integrate", "height", depth.height, kIntegrateMaxRows);
   check_max("integrate", "volume resolution", vol.resolution, kIntegrateMaxResolution);
-  ++counters().calls[static_cast<int>(Kernel::integrate)];
+  ++ctx.counters.calls[static_cast<int>(Kernel::integrate)];
   if (depth.empty()) return;
 
   // A NaN pixel never updates a voxel in ref (every comparison with it fails): send 0, which
   // the design skips the same way.
-  static std::vector<float> buf;
+  std::vector<float>& buf = ctx.scratch().depth;
   buf.resize(depth.data.size());
   for (size_t i = 0; i < buf.size(); ++i) buf[i] = std::isnan(depth.data[i]) ? 0.0f : depth.data[i];
 
@@ -74,7 +75,7 @@ void integrate(Volume& vol, const Image<float>& depth, const Intrinsics& K, cons
   });
   h.check();
   vol.invalidate_occupancy();
-  for (unsigned v : visited) counters().integrate_voxels += v;
+  for (unsigned v : visited) ctx.counters.integrate_voxels += v;
 }
 
 }  // namespace hf::hw

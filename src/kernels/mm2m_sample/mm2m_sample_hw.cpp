@@ -6,6 +6,7 @@
 
 #include "kernels/mm2m_sample/mm2m_sample_top.hpp"
 #include "kernels/hw.hpp"
+#include "kernels/hw_scratch.hpp"
 #include "kernels/hw_driver_util.hpp"
 #include "kernels/mm2m_sample/mm2m_sample_hw.hpp"
 
@@ -22,7 +23,7 @@ int ratio_log2_of(int ratio) {
 
 }  // namespace
 
-void mm2m_sample(Image<float>& out, const Image<uint16_t>& in, const Mm2mParams& p) {
+void mm2m_sample(HwContext& ctx, Image<float>& out, const Image<uint16_t>& in, const Mm2mParams& p) {
   const int ratio_log2 = ratio_log2_of(p.ratio);
   check_max("mm2m_sample", "input width", in.width, kMm2mMaxCols);
   check_max("mm2m_sample", "input height", in.height, kMm2mMaxRows);
@@ -30,7 +31,8 @@ void mm2m_sample(Image<float>& out, const Image<uint16_t>& in, const Mm2mParams&
   if (out.empty()) return;
 
   const int in_words = mm2m_in_words(in.width), out_words = mm2m_out_words(in_words, ratio_log2);
-  static thread_local std::vector<ap_uint<128> > ibuf, obuf;
+  std::vector<ap_uint<128> >& ibuf = ctx.scratch().words_in;
+  std::vector<ap_uint<128> >& obuf = ctx.scratch().words_out;
   ibuf.resize(static_cast<size_t>(in.height) * in_words);
   obuf.resize(static_cast<size_t>(out.height) * out_words);
   for (int y = 0; y < in.height; ++y) {
@@ -55,7 +57,7 @@ void mm2m_sample(Image<float>& out, const Image<uint16_t>& in, const Mm2mParams&
   for (int y = 0; y < out.height; ++y)
     for (int x = 0; x < out.width; ++x)
       out(x, y) = get_float_lane(obuf[static_cast<size_t>(y) * out_words + x / kMm2mOutLanes], x % kMm2mOutLanes);
-  counters().calls[static_cast<int>(Kernel::mm2m_sample)]++;
+  ctx.counters.calls[static_cast<int>(Kernel::mm2m_sample)]++;
 }
 
 }  // namespace hf::hw

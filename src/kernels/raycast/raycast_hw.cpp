@@ -60,7 +60,7 @@ std::vector<unsigned> empty_bricks(const Volume& vol) {
 
 }  // namespace
 
-void raycast(Image<Vec3f>& vertex, Image<Vec3f>& normal, int width, int height, const Volume& vol,
+void raycast(HwContext& ctx, Image<Vec3f>& vertex, Image<Vec3f>& normal, int width, int height, const Volume& vol,
              const Intrinsics& K, const Pose& pose, const RaycastParams& p) {
   check_volume_shape("hw raycast", vol);
   check_max("raycast", "width", width, kRaycastMaxCols);
@@ -69,7 +69,7 @@ void raycast(Image<Vec3f>& vertex, Image<Vec3f>& normal, int width, int height, 
   // A zero or NaN step would march forever (ref would hang).
   if (!(p.mu_m > 0) || !(vol.size_m > 0))
     throw InputError("hw raycast: mu_m and the volume size must be positive");
-  ++counters().calls[static_cast<int>(Kernel::raycast)];
+  ++ctx.counters.calls[static_cast<int>(Kernel::raycast)];
   vertex.resize(width, height);
   normal.resize(width, height);
   if (width == 0 || height == 0) return;
@@ -109,8 +109,8 @@ void raycast(Image<Vec3f>& vertex, Image<Vec3f>& normal, int width, int height, 
   });
   h.check();
   for (int b = 0; b < bands; ++b) {
-    counters().raycast_steps += steps[b];
-    counters().raycast_brick_fetches += fetches[b];
+    ctx.counters.raycast_steps += steps[b];
+    ctx.counters.raycast_brick_fetches += fetches[b];
   }
 }
 

@@ -6,6 +6,7 @@
 
 #include "kernels/reduce/reduce_top.hpp"
 #include "kernels/hw.hpp"
+#include "kernels/hw_scratch.hpp"
 #include "kernels/hw_driver_util.hpp"
 #include "kernels/input_checks.hpp"
 
@@ -13,10 +14,10 @@ namespace hf::hw {
 
 static_assert(sizeof(TrackWord) == sizeof(TrackData), "TrackWord must mirror TrackData");
 
-void reduce(ReduceSums& out, const Image<TrackData>& track) {
+void reduce(HwContext& ctx, ReduceSums& out, const Image<TrackData>& track) {
   check_image_shape("hw reduce", "track image", track, "elements");
   check_max("reduce", "pixels", static_cast<int>(track.size()), kReduceMaxPixels);
-  static std::vector<TrackWord> in;
+  std::vector<TrackWord>& in = ctx.scratch().reduce_in;
   in.resize(track.size());
   if (!in.empty()) std::memcpy(static_cast<void*>(in.data()), track.data.data(), in.size() * sizeof(TrackWord));
   reduce_acc_t sums[32];
@@ -24,7 +25,7 @@ void reduce(ReduceSums& out, const Image<TrackData>& track) {
   reduce_top(in.data(), sums, static_cast<int>(in.size()));
   h.check();
   for (int k = 0; k < 32; ++k) out.v[k] = sums[k].to_double();
-  ++counters().calls[static_cast<int>(Kernel::reduce)];
+  ++ctx.counters.calls[static_cast<int>(Kernel::reduce)];
 }
 
 }  // namespace hf::hw

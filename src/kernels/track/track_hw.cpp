@@ -8,6 +8,7 @@
 #include "kernels/track/track_top.hpp"
 #include "kernels/camera_math.hpp"
 #include "kernels/hw.hpp"
+#include "kernels/hw_scratch.hpp"
 #include "kernels/hw_driver_util.hpp"
 #include "kernels/track/track_hw_options.hpp"
 
@@ -17,16 +18,6 @@ namespace {
 
 static_assert(sizeof(TrackWord) == sizeof(TrackData), "TrackWord must mirror TrackData");
 static_assert(kTrackInvalidNormal == kInvalidNormal, "the hw track's invalid normal must be kernels.hpp's");
-
-/// The AXI buffers, kept across calls so that repeated sizes allocate nothing.
-struct TrackBuffers {
-  std::vector<TrackInWord> in, ref;
-  std::vector<TrackWord> out;
-};
-TrackBuffers& buffers() {
-  static TrackBuffers b;
-  return b;
-}
 
 void pack(std::vector<TrackInWord>& dst, const Image<Vec3f>& vertex, const Image<Vec3f>& normal) {
   dst.resize(vertex.size());
@@ -50,7 +41,7 @@ void check_sizes(const Image<Vec3f>& a, const Image<Vec3f>& b, const char* what)
 
 }  // namespace
 
-void track_with_window(Image<TrackData>& out, const Image<Vec3f>& vertex, const Image<Vec3f>& normal,
+void track_with_window(HwContext& ctx, Image<TrackData>& out, const Image<Vec3f>& vertex, const Image<Vec3f>& normal,
                        const Image<Vec3f>& ref_vertex, const Image<Vec3f>& ref_normal, const Pose& pose,
                        const Pose& ref_pose, const Intrinsics& ref_K, const TrackParams& p, int dy,
                        TrackMissStats* stats) {
@@ -64,10 +55,10 @@ void track_with_window(Image<TrackData>& out, const Image<Vec3f>& vertex, const 
   out.resize(vertex.width, vertex.height);
   TrackMissStats s;
   if (!vertex.empty() && !ref_vertex.empty()) {
-    TrackBuffers& b = buffers();
-    pack(b.in, vertex, normal);
-    pack(b.ref, ref_vertex, ref_normal);
-    b.out.resize(vertex.size());
+    HwScratch& b = ctx.scratch();
+    pack(b.track_in, vertex, normal);
+    pack(b.track_ref, ref_vertex, ref_normal);
+    b.track_out.resize(vertex.size());
     TrackHwParams hp{};
     hp.rows = vertex.height;
     hp.cols = vertex.width;
@@ -80,10 +71,10 @@ void track_with_window(Image<TrackData>& out, const Image<Vec3f>& vertex, const 
     hp.normal_threshold = p.normal_threshold;
     unsigned lookups = 0, misses = 0;
     StreamHygiene h("track");
-    if (dy <= kTrackMaxDy) track_top(b.in.data(), b.ref.data(), b.out.data(), hp, &lookups, &misses);
-    else track_top_wide(b.in.data(), b.ref.data(), b.out.data(), hp, &lookups, &misses);
+    if (dy <= kTrackMaxDy) track_top(b.track_in.data(), b.track_ref.data(), b.track_out.data(), hp, &lookups, &misses);
+    else track_top_wide(b.track_in.data(), b.track_ref.data(), b.track_out.data(), hp, &lookups, &misses);
     h.check();
-    std::memcpy(static_cast<void*>(out.data.data()), b.out.data(), b.out.size() * sizeof(TrackWord));
+    std::memcpy(static_cast<void*>(out.data.data()), b.track_out.data(), b.track_out.size() * sizeof(TrackWord));
     s.lookups = lookups;
     s.misses = misses;
   } else {
@@ -93,17 +84,17 @@ void track_with_window(Image<TrackData>& out, const Image<Vec3f>& vertex, const 
       out.data[i].result = valid_normal(normal.data[i]) ? kTrackOutsideImage : kTrackNoInput;
     }
   }
-  HwCounters& c = counters();
+  HwCounters& c = ctx.counters;
   c.track_lookups += s.lookups;
   c.track_scratchpad_misses += s.misses;
   ++c.calls[static_cast<int>(Kernel::track)];
   if (stats) *stats = s;
 }
 
-void track(Image<TrackData>& out, const Image<Vec3f>& vertex, const Image<Vec3f>& normal,
+void track(HwContext& ctx, Image<TrackData>& out, const Image<Vec3f>& vertex, const Image<Vec3f>& normal,
            const Image<Vec3f>& ref_vertex, const Image<Vec3f>& ref_normal, const Pose& pose, const Pose& ref_pose,
            const Intrinsics& ref_K, const TrackParams& p) {
-  track_with_window(out, vertex, normal, ref_vertex, ref_normal, pose, ref_pose, ref_K, p, kTrackDefaultDy);
+  track_with_window(ctx, out, vertex, normal, ref_vertex, ref_normal, pose, ref_pose, ref_K, p, kTrackDefaultDy);
 }
 
 }  // namespace hf::hw
