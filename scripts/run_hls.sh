@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
-# Runs every hls/<kernel>/run_hls.tcl (C-simulation, synthesis, co-simulation for xc7z020clg484-1
-# at 10 ns) with Vitis HLS, or Vivado HLS, when one is on PATH; otherwise says clearly that it was
-# skipped. Usage: scripts/run_hls.sh [kernel ...]   (default: all kernels under hls/)
-# Reports land in hls/<kernel>/hls_<kernel>/ (Vitis's project folder, git-ignored).
+# Runs every hls/<name>/run_hls.tcl (a kernel's or an architecture's; the part, clock and steps of
+# hls/settings.tcl: csim, csynth, cosim for xc7z020clg484-1 at 10 ns) with Vitis HLS, or Vivado
+# HLS, when one is on PATH; otherwise says clearly that it was skipped.
+# Usage: scripts/run_hls.sh [name ...]   (default: every folder under hls/ with a run_hls.tcl)
+# Reports land in hls/<name>/hls_<name>/ (Vitis's project folder, git-ignored).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 tool=""

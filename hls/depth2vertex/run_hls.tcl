@@ -1,18 +1,6 @@
 # Vitis HLS project for depth2vertex: C simulation, synthesis and C/RTL co-simulation of depth2vertex_top
-# (src/kernels/depth2vertex/depth2vertex_top.cpp) on the thesis's Zynq-7020 at 100 MHz.
-# Run from anywhere: vitis_hls -f hls/depth2vertex/run_hls.tcl
-set here [file dirname [info script]]
-set repo [file normalize [file join $here .. ..]]
-set cflags "-std=c++14 -I$repo/src -I$repo/include"
-
-open_project -reset hls_depth2vertex
-set_top depth2vertex_top
-add_files $repo/src/kernels/depth2vertex/depth2vertex_top.cpp -cflags $cflags
-add_files -tb $here/depth2vertex_tb.cpp -cflags $cflags
-open_solution -reset solution1
-set_part xc7z020clg484-1
-create_clock -period 10
-csim_design
-csynth_design
-cosim_design
+# (src/kernels/depth2vertex/depth2vertex_top.cpp) for the target of hls/settings.tcl.
+# Run from anywhere: vitis_hls -f hls/depth2vertex/run_hls.tcl (project: hls/depth2vertex/hls_depth2vertex/)
+source [file join [file dirname [info script]] .. settings.tcl]
+hf_run_hls depth2vertex depth2vertex_top {src/kernels/depth2vertex/depth2vertex_top.cpp} {depth2vertex_tb.cpp}
 exit

@@ -1,18 +1,6 @@
 # Vitis HLS project for reduce: C simulation, synthesis and C/RTL co-simulation of reduce_top
-# (src/kernels/reduce/reduce_top.cpp) on the thesis's Zynq-7020 at 100 MHz.
-# Run from anywhere: vitis_hls -f hls/reduce/run_hls.tcl
-set here [file dirname [info script]]
-set repo [file normalize [file join $here .. ..]]
-set cflags "-std=c++14 -I$repo/src -I$repo/include"
-
-open_project -reset reduce_prj
-set_top reduce_top
-add_files $repo/src/kernels/reduce/reduce_top.cpp -cflags $cflags
-add_files -tb $here/reduce_tb.cpp -cflags $cflags
-open_solution -reset solution1
-set_part xc7z020clg484-1
-create_clock -period 10
-csim_design
-csynth_design
-cosim_design
+# (src/kernels/reduce/reduce_top.cpp) for the target of hls/settings.tcl.
+# Run from anywhere: vitis_hls -f hls/reduce/run_hls.tcl (project: hls/reduce/hls_reduce/)
+source [file join [file dirname [info script]] .. settings.tcl]
+hf_run_hls reduce reduce_top {src/kernels/reduce/reduce_top.cpp} {reduce_tb.cpp}
 exit

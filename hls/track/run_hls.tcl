@@ -1,18 +1,6 @@
 # Vitis HLS project for track: C simulation, synthesis and C/RTL co-simulation of track_top
-# (src/kernels/track/track_top.cpp) on the thesis's Zynq-7020 at 100 MHz.
-# Run from anywhere: vitis_hls -f hls/track/run_hls.tcl
-set here [file dirname [info script]]
-set repo [file normalize [file join $here .. ..]]
-set cflags "-std=c++14 -I$repo/src -I$repo/include"
-
-open_project -reset track_prj
-set_top track_top
-add_files $repo/src/kernels/track/track_top.cpp -cflags $cflags
-add_files -tb $here/track_tb.cpp -cflags $cflags
-open_solution -reset solution1
-set_part xc7z020clg484-1
-create_clock -period 10
-csim_design
-csynth_design
-cosim_design
+# (src/kernels/track/track_top.cpp) for the target of hls/settings.tcl.
+# Run from anywhere: vitis_hls -f hls/track/run_hls.tcl (project: hls/track/hls_track/)
+source [file join [file dirname [info script]] .. settings.tcl]
+hf_run_hls track track_top {src/kernels/track/track_top.cpp} {track_tb.cpp}
 exit

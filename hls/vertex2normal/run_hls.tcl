@@ -1,18 +1,6 @@
 # Vitis HLS project for vertex2normal: C simulation, synthesis and C/RTL co-simulation of vertex2normal_top
-# (src/kernels/vertex2normal/vertex2normal_top.cpp) on the thesis's Zynq-7020 at 100 MHz.
-# Run from anywhere: vitis_hls -f hls/vertex2normal/run_hls.tcl
-set here [file dirname [info script]]
-set repo [file normalize [file join $here .. ..]]
-set cflags "-std=c++14 -I$repo/src -I$repo/include"
-
-open_project -reset hls_vertex2normal
-set_top vertex2normal_top
-add_files $repo/src/kernels/vertex2normal/vertex2normal_top.cpp -cflags $cflags
-add_files -tb $here/vertex2normal_tb.cpp -cflags $cflags
-open_solution -reset solution1
-set_part xc7z020clg484-1
-create_clock -period 10
-csim_design
-csynth_design
-cosim_design
+# (src/kernels/vertex2normal/vertex2normal_top.cpp) for the target of hls/settings.tcl.
+# Run from anywhere: vitis_hls -f hls/vertex2normal/run_hls.tcl (project: hls/vertex2normal/hls_vertex2normal/)
+source [file join [file dirname [info script]] .. settings.tcl]
+hf_run_hls vertex2normal vertex2normal_top {src/kernels/vertex2normal/vertex2normal_top.cpp} {vertex2normal_tb.cpp}
 exit

@@ -10,6 +10,7 @@
 
 namespace hf::eval {
 
+/// The target clock: hls/settings.tcl's hf_clock_ns (a unit test keeps the two equal).
 constexpr double kHwClockNs = 10.0;
 
 struct HwCostInputs {
@@ -52,7 +53,12 @@ HwCostEstimate hw_cost_reduce(const HwCostInputs& in);
 HwCostEstimate hw_cost_integrate(const HwCostInputs& in);
 HwCostEstimate hw_cost_raycast(const HwCostInputs& in);
 
-/// All nine, in pipeline order.
+/// Whether the configuration fits the synthesis target's maxima (src/hw/hw_limits.hpp as Vitis
+/// compiles it: 320x240 compute size, a 640x480 sensor, 256^3 volumes by default).
+bool fits_synthesis_target(const HwCostInputs& in);
+
+/// All nine, in pipeline order. Beyond the synthesis target's maxima every formula says so: the
+/// cycles hold for designs rebuilt with larger maxima, on a part with the BRAM for them.
 std::vector<HwCostEstimate> hw_cost_model(const HwCostInputs& in);
 
 }  // namespace hf::eval

@@ -7,7 +7,8 @@
 #include "hw/stream_image.hpp"
 #include "kernels/bilateral_filter/bilateral_filter_hw.hpp"
 
-namespace hf::hw {
+namespace hf {
+namespace hw {
 
 namespace {
 
@@ -28,8 +29,8 @@ void bilateral_stages(const float* in, float* out, int rows, int cols, float gau
 // The four tops share one interface: AXI masters for the images, AXI-lite for the scalars.
 // clang-format off
 #define HF_BILATERAL_TOP_INTERFACE                                                 \
-  _Pragma("HLS INTERFACE m_axi port=in offset=slave bundle=gmem0 depth=307200")  \
-  _Pragma("HLS INTERFACE m_axi port=out offset=slave bundle=gmem1 depth=307200") \
+  _Pragma("HLS INTERFACE m_axi port=in offset=slave bundle=gmem0 depth=kHwDepthImage")  \
+  _Pragma("HLS INTERFACE m_axi port=out offset=slave bundle=gmem1 depth=kHwDepthImage") \
   _Pragma("HLS INTERFACE s_axilite port=in")                                     \
   _Pragma("HLS INTERFACE s_axilite port=out")                                    \
   _Pragma("HLS INTERFACE s_axilite port=rows")                                   \
@@ -63,4 +64,5 @@ void bilateral_filter_3x3_exact_top(const float* in, float* out, int rows, int c
   bilateral_stages<3, false>(in, out, rows, cols, gaussian_delta, e_delta_m);
 }
 
-}  // namespace hf::hw
+}  // namespace hw
+}  // namespace hf

@@ -4,9 +4,12 @@
 // (5x5, piecewise-linear exp); the other three are the variants of its accuracy trade-off
 // (thesis figure 4.5): the 3x3 window (what fits beside the other four kernels) and the exact exp.
 
-namespace hf::hw {
+#include "hw/hw_limits.hpp"
 
-constexpr int kBilateralMaxRows = 480, kBilateralMaxCols = 640;
+namespace hf {
+namespace hw {
+
+constexpr int kBilateralMaxRows = kHwMaxRows, kBilateralMaxCols = kHwMaxCols;
 
 void bilateral_filter_top(const float* in, float* out, int rows, int cols, float gaussian_delta, float e_delta_m);
 void bilateral_filter_5x5_exact_top(const float* in, float* out, int rows, int cols, float gaussian_delta,
@@ -16,4 +19,5 @@ void bilateral_filter_3x3_pwl_top(const float* in, float* out, int rows, int col
 void bilateral_filter_3x3_exact_top(const float* in, float* out, int rows, int cols, float gaussian_delta,
                                     float e_delta_m);
 
-}  // namespace hf::hw
+}  // namespace hw
+}  // namespace hf

@@ -6,12 +6,13 @@
 #include "hw/stream_image.hpp"
 #include "kernels/depth2vertex/depth2vertex_hw.hpp"
 
-namespace hf::hw {
+namespace hf {
+namespace hw {
 
 void depth2vertex_top(const float* in, ap_uint<128>* out, int rows, int cols, float fx, float fy, float cx, float cy) {
   // clang-format off
-#pragma HLS INTERFACE m_axi port=in offset=slave bundle=gmem0 depth=307200
-#pragma HLS INTERFACE m_axi port=out offset=slave bundle=gmem1 depth=307200
+#pragma HLS INTERFACE m_axi port=in offset=slave bundle=gmem0 depth=kHwDepthImage
+#pragma HLS INTERFACE m_axi port=out offset=slave bundle=gmem1 depth=kHwDepthImage
 #pragma HLS INTERFACE s_axilite port=in
 #pragma HLS INTERFACE s_axilite port=out
 #pragma HLS INTERFACE s_axilite port=rows
@@ -30,4 +31,5 @@ void depth2vertex_top(const float* in, ap_uint<128>* out, int rows, int cols, fl
   write_image<kDepth2VertexMaxRows, kDepth2VertexMaxCols>(s_out, out, rows, cols);
 }
 
-}  // namespace hf::hw
+}  // namespace hw
+}  // namespace hf

@@ -6,7 +6,8 @@
 #include "hw/stream_image.hpp"
 #include "kernels/half_sample/half_sample_hw.hpp"
 
-namespace hf::hw {
+namespace hf {
+namespace hw {
 
 namespace {
 
@@ -19,8 +20,8 @@ void half_sample_write(hls::stream<ap_uint<64> >& s, ap_uint<64>* out, int in_ro
 
 void half_sample_top(const ap_uint<128>* in, ap_uint<64>* out, int in_rows, int in_words, float e_delta_m) {
   // clang-format off
-#pragma HLS INTERFACE m_axi port=in offset=slave bundle=gmem0 depth=76800
-#pragma HLS INTERFACE m_axi port=out offset=slave bundle=gmem1 depth=38400
+#pragma HLS INTERFACE m_axi port=in offset=slave bundle=gmem0 depth=kHwDepthHalfSampleIn
+#pragma HLS INTERFACE m_axi port=out offset=slave bundle=gmem1 depth=kHwDepthHalfSampleOut
 #pragma HLS INTERFACE s_axilite port=in
 #pragma HLS INTERFACE s_axilite port=out
 #pragma HLS INTERFACE s_axilite port=in_rows
@@ -36,4 +37,5 @@ void half_sample_top(const ap_uint<128>* in, ap_uint<64>* out, int in_rows, int 
   half_sample_write(s_out, out, in_rows, in_words);
 }
 
-}  // namespace hf::hw
+}  // namespace hw
+}  // namespace hf

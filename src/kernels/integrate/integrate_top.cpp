@@ -4,12 +4,13 @@
 
 #include "hw/stream_image.hpp"
 
-namespace hf::hw {
+namespace hf {
+namespace hw {
 
 void integrate_top(const float* depth, VoxelWord* vol, IntegrateHwParams p, unsigned* visited) {
   // clang-format off
-#pragma HLS INTERFACE m_axi port=depth offset=slave bundle=gmem0 depth=307200
-#pragma HLS INTERFACE m_axi port=vol offset=slave bundle=gmem1 depth=16777216
+#pragma HLS INTERFACE m_axi port=depth offset=slave bundle=gmem0 depth=kHwDepthImage
+#pragma HLS INTERFACE m_axi port=vol offset=slave bundle=gmem1 depth=kHwDepthVolume
 #pragma HLS INTERFACE s_axilite port=p
 #pragma HLS INTERFACE s_axilite port=visited
 #pragma HLS INTERFACE s_axilite port=return
@@ -20,4 +21,5 @@ void integrate_top(const float* depth, VoxelWord* vol, IntegrateHwParams p, unsi
   integrate_kernel<kIntegrateMaxRows, kIntegrateMaxCols, kIntegrateMaxResolution>(pixels, vol, p, *visited);
 }
 
-}  // namespace hf::hw
+}  // namespace hw
+}  // namespace hf

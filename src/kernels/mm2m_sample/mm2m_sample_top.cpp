@@ -6,7 +6,8 @@
 #include "hw/stream_image.hpp"
 #include "kernels/mm2m_sample/mm2m_sample_hw.hpp"
 
-namespace hf::hw {
+namespace hf {
+namespace hw {
 
 namespace {
 
@@ -20,8 +21,8 @@ void mm2m_write(hls::stream<ap_uint<128> >& s, ap_uint<128>* out, int in_rows, i
 void mm2m_sample_top(const ap_uint<128>* in, ap_uint<128>* out, int in_rows, int in_words, int ratio_log2,
                      float units_per_metre) {
   // clang-format off
-#pragma HLS INTERFACE m_axi port=in offset=slave bundle=gmem0 depth=38400
-#pragma HLS INTERFACE m_axi port=out offset=slave bundle=gmem1 depth=76800
+#pragma HLS INTERFACE m_axi port=in offset=slave bundle=gmem0 depth=kHwDepthSensorWords
+#pragma HLS INTERFACE m_axi port=out offset=slave bundle=gmem1 depth=kHwDepthMm2mOutWords
 #pragma HLS INTERFACE s_axilite port=in
 #pragma HLS INTERFACE s_axilite port=out
 #pragma HLS INTERFACE s_axilite port=in_rows
@@ -37,4 +38,5 @@ void mm2m_sample_top(const ap_uint<128>* in, ap_uint<128>* out, int in_rows, int
   mm2m_write(s_out, out, in_rows, in_words, ratio_log2);
 }
 
-}  // namespace hf::hw
+}  // namespace hw
+}  // namespace hf

@@ -3,10 +3,13 @@
 // sampled metres (float, 4 per 128-bit word) out (mm2m_sample_hw.hpp).
 #include <ap_int.h>
 
-namespace hf::hw {
+#include "hw/hw_limits.hpp"
 
-constexpr int kMm2mMaxRows = 480;  ///< sensor frame maximum (Kinect 640x480)
-constexpr int kMm2mMaxCols = 640;
+namespace hf {
+namespace hw {
+
+constexpr int kMm2mMaxRows = kHwMaxSensorRows;  ///< sensor frame maximum
+constexpr int kMm2mMaxCols = kHwMaxSensorCols;
 constexpr int kMm2mMaxInWords = kMm2mMaxCols / 8;
 constexpr int kMm2mMaxOutWords = 2 * kMm2mMaxInWords;  ///< ratio 1: two float words per input word
 
@@ -15,4 +18,5 @@ constexpr int kMm2mMaxOutWords = 2 * kMm2mMaxInWords;  ///< ratio 1: two float w
 void mm2m_sample_top(const ap_uint<128>* in, ap_uint<128>* out, int in_rows, int in_words, int ratio_log2,
                      float units_per_metre);
 
-}  // namespace hf::hw
+}  // namespace hw
+}  // namespace hf

@@ -1,16 +1,17 @@
 // raycast's synthesis top: AXI interfaces and the DATAFLOW of ray generation -> march -> write.
-// The depths are the cosim testbench's sizes (hls/raycast/raycast_tb.cpp: 64^3, 64x48).
+// The m_axi depths are the maxima of src/hw/hw_limits.hpp (the cosim testbench uses 64^3, 64x48).
 #include "kernels/raycast/raycast_top.hpp"
 
-namespace hf::hw {
+namespace hf {
+namespace hw {
 
 void raycast_top(const VoxelWord* volume, const unsigned* empty_bricks, float* vertex, float* normal,
                  RaycastArgs args, unsigned* steps, unsigned* fetches) {
   // clang-format off
-#pragma HLS INTERFACE m_axi port=volume offset=slave bundle=gmem0 depth=262144 max_read_burst_length=16 num_read_outstanding=16
-#pragma HLS INTERFACE m_axi port=empty_bricks offset=slave bundle=gmem1 depth=16
-#pragma HLS INTERFACE m_axi port=vertex offset=slave bundle=gmem2 depth=9216
-#pragma HLS INTERFACE m_axi port=normal offset=slave bundle=gmem3 depth=9216
+#pragma HLS INTERFACE m_axi port=volume offset=slave bundle=gmem0 depth=kHwDepthVolume max_read_burst_length=16 num_read_outstanding=16
+#pragma HLS INTERFACE m_axi port=empty_bricks offset=slave bundle=gmem1 depth=kHwDepthEmptyBricks
+#pragma HLS INTERFACE m_axi port=vertex offset=slave bundle=gmem2 depth=kHwDepthMap3
+#pragma HLS INTERFACE m_axi port=normal offset=slave bundle=gmem3 depth=kHwDepthMap3
 #pragma HLS INTERFACE s_axilite port=args
 #pragma HLS INTERFACE s_axilite port=steps
 #pragma HLS INTERFACE s_axilite port=fetches
@@ -29,4 +30,5 @@ void raycast_top(const VoxelWord* volume, const unsigned* empty_bricks, float* v
   raycast_write<kRaycastMaxRows, kRaycastMaxCols>(hits, vertex, normal, args);
 }
 
-}  // namespace hf::hw
+}  // namespace hw
+}  // namespace hf

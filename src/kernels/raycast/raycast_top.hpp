@@ -2,7 +2,8 @@
 // raycast's synthesis top (design: src/kernels/raycast/raycast_hw.hpp).
 #include "kernels/raycast/raycast_hw.hpp"
 
-namespace hf::hw {
+namespace hf {
+namespace hw {
 
 /// Casts rows [args.row_begin, args.row_end) of a vertex / normal map (3 floats per pixel,
 /// row-major, args.cols per row) from the volume (args.res^3 voxels, x fastest) with the empty-
@@ -11,4 +12,5 @@ namespace hf::hw {
 void raycast_top(const VoxelWord* volume, const unsigned* empty_bricks, float* vertex, float* normal,
                  RaycastArgs args, unsigned* steps, unsigned* fetches);
 
-}  // namespace hf::hw
+}  // namespace hw
+}  // namespace hf

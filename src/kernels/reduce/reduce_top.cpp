@@ -3,12 +3,13 @@
 
 #include "hw/stream_image.hpp"
 
-namespace hf::hw {
+namespace hf {
+namespace hw {
 
 void reduce_top(const TrackWord* in, reduce_acc_t* sums, int n) {
   // clang-format off
-#pragma HLS INTERFACE m_axi port=in offset=slave bundle=gmem0 depth=307200
-#pragma HLS INTERFACE m_axi port=sums offset=slave bundle=gmem1 depth=32
+#pragma HLS INTERFACE m_axi port=in offset=slave bundle=gmem0 depth=kHwDepthImage
+#pragma HLS INTERFACE m_axi port=sums offset=slave bundle=gmem1 depth=kHwDepthSums
 #pragma HLS INTERFACE s_axilite port=n
 #pragma HLS INTERFACE s_axilite port=return
 #pragma HLS DATAFLOW
@@ -20,4 +21,5 @@ void reduce_top(const TrackWord* in, reduce_acc_t* sums, int n) {
   write_image<1, 32>(result, sums, 1, 32);
 }
 
-}  // namespace hf::hw
+}  // namespace hw
+}  // namespace hf

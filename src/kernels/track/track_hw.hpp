@@ -10,15 +10,17 @@
 #include <hls_stream.h>
 
 #include "hlsfusion/vec.hpp"
+#include "hw/hw_limits.hpp"
 #include "hw/hw_types.hpp"
 #include "kernels/track/track_math.hpp"
 
-namespace hf::hw {
+namespace hf {
+namespace hw {
 
 /// hf::kInvalidNormal (kernels.hpp, not synthesizable): normals with x == -2 are invalid.
 constexpr float kTrackInvalidNormal = -2.0f;
 /// The thesis's window: 41 model rows (|dy| <= 20).
-constexpr int kTrackDefaultDy = 20;
+constexpr int kTrackDefaultDy = kHwTrackDy;
 
 /// A vertex and its normal (floats, as the CPU keeps them): the current frame's stream word and
 /// the model maps' DRAM word (24 bytes, padded to 256 bits on an AXI stream).
@@ -185,4 +187,5 @@ track_rows:
   misses = n_misses;
 }
 
-}  // namespace hf::hw
+}  // namespace hw
+}  // namespace hf

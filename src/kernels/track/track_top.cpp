@@ -5,7 +5,8 @@
 
 #include "hw/stream_image.hpp"
 
-namespace hf::hw {
+namespace hf {
+namespace hw {
 
 namespace {
 
@@ -30,9 +31,9 @@ void track_stages(const TrackInWord* in, const TrackInWord* ref, TrackWord* out,
 // AXI-lite for the parameters and the two counters.
 // clang-format off
 #define HF_TRACK_TOP_INTERFACE                                                      \
-  _Pragma("HLS INTERFACE m_axi port=in offset=slave bundle=gmem0 depth=307200")   \
-  _Pragma("HLS INTERFACE m_axi port=ref offset=slave bundle=gmem1 depth=307200")  \
-  _Pragma("HLS INTERFACE m_axi port=out offset=slave bundle=gmem2 depth=307200")  \
+  _Pragma("HLS INTERFACE m_axi port=in offset=slave bundle=gmem0 depth=kHwDepthImage")   \
+  _Pragma("HLS INTERFACE m_axi port=ref offset=slave bundle=gmem1 depth=kHwDepthImage")  \
+  _Pragma("HLS INTERFACE m_axi port=out offset=slave bundle=gmem2 depth=kHwDepthImage")  \
   _Pragma("HLS INTERFACE s_axilite port=p")                                       \
   _Pragma("HLS INTERFACE s_axilite port=lookups")                                 \
   _Pragma("HLS INTERFACE s_axilite port=misses")                                  \
@@ -52,4 +53,5 @@ void track_top_wide(const TrackInWord* in, const TrackInWord* ref, TrackWord* ou
   track_stages<kTrackWideMaxDy>(in, ref, out, p, lookups, misses);
 }
 
-}  // namespace hf::hw
+}  // namespace hw
+}  // namespace hf

@@ -6,12 +6,13 @@
 #include "hw/stream_image.hpp"
 #include "kernels/vertex2normal/vertex2normal_hw.hpp"
 
-namespace hf::hw {
+namespace hf {
+namespace hw {
 
 void vertex2normal_top(const ap_uint<128>* in, ap_uint<128>* out, int rows, int cols) {
   // clang-format off
-#pragma HLS INTERFACE m_axi port=in offset=slave bundle=gmem0 depth=307200
-#pragma HLS INTERFACE m_axi port=out offset=slave bundle=gmem1 depth=307200
+#pragma HLS INTERFACE m_axi port=in offset=slave bundle=gmem0 depth=kHwDepthImage
+#pragma HLS INTERFACE m_axi port=out offset=slave bundle=gmem1 depth=kHwDepthImage
 #pragma HLS INTERFACE s_axilite port=in
 #pragma HLS INTERFACE s_axilite port=out
 #pragma HLS INTERFACE s_axilite port=rows
@@ -25,4 +26,5 @@ void vertex2normal_top(const ap_uint<128>* in, ap_uint<128>* out, int rows, int 
   write_image<kVertex2NormalMaxRows, kVertex2NormalMaxCols>(s_out, out, rows, cols);
 }
 
-}  // namespace hf::hw
+}  // namespace hw
+}  // namespace hf
