@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
-# Installs the Debian packages hlsfusion builds with, only those that are missing.
+# Installs the Debian packages hlsfusion builds with, only those that are missing. clang: the
+# C++14 check of what Vitis's clang front end sees (scripts/check_cxx14.sh).
 set -euo pipefail
 packages=(build-essential cmake libeigen3-dev libpng-dev libcli11-dev nlohmann-json3-dev
-          libgtest-dev libbenchmark-dev libomp-dev libsystemc-dev)
+          libgtest-dev libbenchmark-dev libomp-dev libsystemc-dev clang)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -63,3 +63,12 @@ endforeach()
 add_test(NAME hls_target_skips_without_vitis
          COMMAND env PATH=/usr/bin:/bin ${PROJECT_SOURCE_DIR}/scripts/run_hls.sh)
 set_tests_properties(hls_target_skips_without_vitis PROPERTIES LABELS unit PASS_REGULAR_EXPRESSION "SKIPPED")
+# What Vitis's front end sees: the designs, tops, src/hw, our csim headers and every hls/ testbench
+# compile with clang++ -std=c++14, C++17 extensions as errors (SKIPPED without clang++).
+add_test(NAME hls_sources_compile_as_cxx14 COMMAND ${PROJECT_SOURCE_DIR}/scripts/check_cxx14.sh)
+set_tests_properties(hls_sources_compile_as_cxx14 PROPERTIES LABELS unit SKIP_REGULAR_EXPRESSION "SKIPPED")
+# Targets export only include/: the CLI sees src/ for io/ and eval/ alone, never the kernels' or
+# the hw building blocks' internals (grep finds no such include: the test passes on no match).
+add_test(NAME apps_use_no_kernel_internals
+         COMMAND grep -rnE "#include \"(kernels|hw)/" ${PROJECT_SOURCE_DIR}/apps)
+set_tests_properties(apps_use_no_kernel_internals PROPERTIES LABELS unit WILL_FAIL TRUE)

@@ -12,6 +12,10 @@
 
 namespace {
 
+/// std::clamp is C++17; Vitis compiles testbenches as C++14.
+inline int clamp_i(int v, int lo, int hi) { return v < lo ? lo : (v > hi ? hi : v); }
+
+
 struct FloatExp {
   float inv_2sr2;
   float operator()(float d) const { return std::exp(-d * d * inv_2sr2); }
@@ -41,7 +45,7 @@ int main() {
       float win[5][5];
       for (int j = 0; j < 5; ++j)
         for (int i = 0; i < 5; ++i)
-          win[j][i] = in[std::clamp(y + j - r, 0, rows - 1) * cols + std::clamp(x + i - r, 0, cols - 1)];
+          win[j][i] = in[clamp_i(y + j - r, 0, rows - 1) * cols + clamp_i(x + i - r, 0, cols - 1)];
       const float expect = hf::bilateral_pixel<5>(win, gs, range), got = out[y * cols + x];
       if ((expect > 0) != (got > 0)) {
         ++mismatches;

@@ -1,7 +1,6 @@
 // Vitis testbench of vertex2normal_top (csim_design / cosim_design): the vertices of a curved
 // surface with holes, normals by the top and by vertex2normal_pixel in float with clamped
 // neighbours; the design is float throughout, so every normal must match bit for bit.
-#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -10,6 +9,9 @@
 #include "kernels/vertex2normal/vertex2normal_top.hpp"
 #include "hw/word_pack.hpp"
 #include "kernels/vertex2normal/vertex2normal_hw.hpp"
+
+/// std::clamp is C++17; Vitis compiles testbenches as C++14.
+inline int clamp_i(int v, int lo, int hi) { return v < lo ? lo : (v > hi ? hi : v); }
 
 int main() {
   using namespace hf::hw;
@@ -28,7 +30,7 @@ int main() {
   int bad = 0, valid = 0;
   for (int y = 0; y < rows; ++y)
     for (int x = 0; x < cols; ++x) {
-      auto at = [&](int xx, int yy) { return v[std::clamp(yy, 0, rows - 1) * cols + std::clamp(xx, 0, cols - 1)]; };
+      auto at = [&](int xx, int yy) { return v[clamp_i(yy, 0, rows - 1) * cols + clamp_i(xx, 0, cols - 1)]; };
       const hf::Vec3f e =
           hf::vertex2normal_pixel(at(x, y), at(x - 1, y), at(x + 1, y), at(x, y - 1), at(x, y + 1), kHwInvalidNormal);
       const hf::Vec3f g = unpack_point(out[y * cols + x]);

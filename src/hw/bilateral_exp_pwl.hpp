@@ -7,7 +7,8 @@
 // Weighted RMS error 4.736e-03; max |pwl - exp| over [0, 16] 0.1277; the float filter with it
 // differs from the exact exp by 0.00340 % mean relative error on those frames.
 
-namespace hf::hw {
+namespace hf {
+namespace hw {
 
 constexpr float kBilateralPwlU1 = 0.379999995f;
 constexpr float kBilateralPwlY1 = 0.651088774f;
@@ -15,4 +16,5 @@ constexpr float kBilateralPwlU2 = 2.05800009f;
 constexpr float kBilateralPwlSlope1 = 0.918187499f;  ///< (1 - y1) / u1
 constexpr float kBilateralPwlSlope2 = 0.388014764f;  ///< y1 / (u2 - u1)
 
-}  // namespace hf::hw
+}  // namespace hw
+}  // namespace hf

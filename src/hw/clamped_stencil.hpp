@@ -15,7 +15,8 @@
 #include "hw/line_buffer.hpp"
 #include "hw/window.hpp"
 
-namespace hf::hw {
+namespace hf {
+namespace hw {
 
 /// `convert` maps a stream element to the window's pixel type (e.g. float -> depth_t) as it
 /// enters; `process` maps a full window to the output element. Both are inlined into the
@@ -76,4 +77,5 @@ stencil_rows:
   }
 }
 
-}  // namespace hf::hw
+}  // namespace hw
+}  // namespace hf

@@ -8,7 +8,8 @@
 #include <ap_fixed.h>
 #include <ap_int.h>
 
-namespace hf::hw {
+namespace hf {
+namespace hw {
 
 // ---- preprocessing: mm2m_sample, bilateral_filter, half_sample -------------------------------
 // mm2m_sample stays float (thesis 4.1.1: a conversion would cost more than its one division).
@@ -150,4 +151,5 @@ typedef ap_ufixed<40, 12> ray_upos_t;
 /// ref's float rounding is ~6e-8).
 typedef ap_fixed<36, 18> ray_sdf_t;
 
-}  // namespace hf::hw
+}  // namespace hw
+}  // namespace hf

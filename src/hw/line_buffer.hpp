@@ -8,7 +8,8 @@
 //
 // Plain C++ (no ap_ types), so it is unit-tested and reused with any element type.
 
-namespace hf::hw {
+namespace hf {
+namespace hw {
 
 template <class T, int ROWS, int MAX_COLS>
 class LineBuffer {
@@ -70,4 +71,5 @@ class LineBuffer {
   T val[ROWS][MAX_COLS];
 };
 
-}  // namespace hf::hw
+}  // namespace hw
+}  // namespace hf

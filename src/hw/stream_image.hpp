@@ -4,7 +4,8 @@
 // order, and back. Runtime rows/cols, compile-time maxima for the trip counts.
 #include <hls_stream.h>
 
-namespace hf::hw {
+namespace hf {
+namespace hw {
 
 /// Streams rows x cols elements of `mem` in raster order, one per cycle.
 template <int MAX_ROWS, int MAX_COLS, class T>
@@ -44,4 +45,5 @@ write_rows:
   }
 }
 
-}  // namespace hf::hw
+}  // namespace hw
+}  // namespace hf

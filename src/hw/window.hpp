@@ -7,7 +7,8 @@
 //
 // Plain C++ (no ap_ types), so it is unit-tested and reused with any element type.
 
-namespace hf::hw {
+namespace hf {
+namespace hw {
 
 template <class T, int ROWS, int COLS>
 class Window {
@@ -93,4 +94,5 @@ class Window {
   T val[ROWS][COLS];
 };
 
-}  // namespace hf::hw
+}  // namespace hw
+}  // namespace hf

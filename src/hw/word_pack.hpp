@@ -6,7 +6,8 @@
 
 #include "hlsfusion/vec.hpp"
 
-namespace hf::hw {
+namespace hf {
+namespace hw {
 
 /// The IEEE-754 bits of f (a union: the idiom HLS synthesizes to plain wires).
 inline ap_uint<32> float_to_bits(float f) {
@@ -62,4 +63,5 @@ inline Vec3f unpack_point(const ap_uint<128>& w) {
   return Vec3f{get_float_lane(w, 0), get_float_lane(w, 1), get_float_lane(w, 2)};
 }
 
-}  // namespace hf::hw
+}  // namespace hw
+}  // namespace hf

@@ -4,7 +4,8 @@
 // Same signatures as kernels.hpp, without the schedule. No allocation per frame.
 #include "hlsfusion/kernels.hpp"
 
-namespace hf::fast {
+namespace hf {
+namespace fast {
 
 void mm2m_sample(Image<float>& out, const Image<uint16_t>& in, const Mm2mParams& p);
 void bilateral_filter(Image<float>& out, const Image<float>& in, const BilateralParams& p);
@@ -27,4 +28,5 @@ void integrate(Volume& vol, const Image<float>& depth, const Intrinsics& K, cons
 void raycast(Image<Vec3f>& vertex, Image<Vec3f>& normal, int width, int height, const Volume& vol,
              const Intrinsics& K, const Pose& pose, const RaycastParams& p);
 
-}  // namespace hf::fast
+}  // namespace fast
+}  // namespace hf

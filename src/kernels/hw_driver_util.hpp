@@ -8,7 +8,8 @@
 
 #include <hls_stream.h>
 
-namespace hf::hw {
+namespace hf {
+namespace hw {
 
 /// Stream hygiene of one top call: construct before the call, check() after it. With our
 /// C-simulation library a stream destroyed with data left in it is recorded
@@ -60,4 +61,5 @@ inline void check_max(const char* kernel, const char* what, int value, int max) 
                                 " exceeds the design's maximum " + std::to_string(max));
 }
 
-}  // namespace hf::hw
+}  // namespace hw
+}  // namespace hf

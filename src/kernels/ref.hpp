@@ -3,7 +3,8 @@
 // other schedule is checked against. Same signatures as kernels.hpp, without the schedule.
 #include "hlsfusion/kernels.hpp"
 
-namespace hf::ref {
+namespace hf {
+namespace ref {
 
 void mm2m_sample(Image<float>& out, const Image<uint16_t>& in, const Mm2mParams& p);
 void bilateral_filter(Image<float>& out, const Image<float>& in, const BilateralParams& p);
@@ -22,4 +23,5 @@ void integrate(Volume& vol, const Image<float>& depth, const Intrinsics& K, cons
 void raycast(Image<Vec3f>& vertex, Image<Vec3f>& normal, int width, int height, const Volume& vol,
              const Intrinsics& K, const Pose& pose, const RaycastParams& p);
 
-}  // namespace hf::ref
+}  // namespace ref
+}  // namespace hf

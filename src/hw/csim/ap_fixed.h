@@ -13,7 +13,8 @@
 
 #include "ap_int.h"
 
-namespace hf::csim {
+namespace hf {
+namespace csim {
 
 /// What an operand of an ap_fixed operator is as a fixed-point value: W, I, S and raw bits.
 /// ap_int<W> (and bit / range views) is ap_fixed<W, W>; a C integer of n bits is ap_fixed<n, n>.
@@ -73,7 +74,8 @@ constexpr RT shl_to(X x, int sh) {
   return RT(U(U(RT(x)) << sh));
 }
 
-}  // namespace hf::csim
+}  // namespace csim
+}  // namespace hf
 
 template <int W, int I, bool S, ap_q_mode Q, ap_o_mode O, int N>
 struct ap_fixed_base {
@@ -92,7 +94,7 @@ struct ap_fixed_base {
 
   // ---- construction: quantise with Q, then fit with O ---------------------------------------
   constexpr ap_fixed_base() : V(0) {}
-  template <class T, std::enable_if_t<hf::csim::is_c_int_v<T>, int> = 0>
+  template <class T, std::enable_if_t<hf::csim::is_c_int<T>::value, int> = 0>
   ap_fixed_base(T v) : V(hf::csim::quantize<W, S, Q, O>(typename hf::csim::c_int_info<T>::raw(v), W - I)) {}
   ap_fixed_base(double d) : V(hf::csim::from_double<W, W - I, S, Q, O>(d)) {}
   ap_fixed_base(float f) : V(hf::csim::from_double<W, W - I, S, Q, O>(double(f))) {}
@@ -189,11 +191,11 @@ struct ap_fixed_base {
     r.V = (!S && sh >= B) ? raw_type(0) : raw_type(V >> (sh >= B ? B - 1 : sh));
     return r;
   }
-  template <class T, std::enable_if_t<hf::csim::is_c_int_v<T>, int> = 0>
+  template <class T, std::enable_if_t<hf::csim::is_c_int<T>::value, int> = 0>
   ap_fixed_base operator<<(T sh) const {
     return shl((long long)sh);
   }
-  template <class T, std::enable_if_t<hf::csim::is_c_int_v<T>, int> = 0>
+  template <class T, std::enable_if_t<hf::csim::is_c_int<T>::value, int> = 0>
   ap_fixed_base operator>>(T sh) const {
     return shr((long long)sh);
   }
@@ -246,15 +248,15 @@ struct ap_fixed_base {
     constexpr bool bs = SUB || TB::s;
     constexpr int aw = d > 0 ? hf::csim::max_i(bw - d, 1) : bw - d;  // width of b's integer part
     constexpr int ww = hf::csim::max_i(W + (S ? 0 : 1), aw + (bs ? 0 : 1)) + 2;  // sum, carry
-    if constexpr (ww > 128 || bw > 128) {
+    HF_CSIM_IF_CONSTEXPR(ww > 128 || bw > 128) {
       return *this = ap_fixed_base(SUB ? ap_fixed_base(*this - b) : ap_fixed_base(*this + b));
     } else {
       using WT = hf::csim::storage_t<ww, true>;
       using RB = hf::csim::storage_t<bw, bs>;
       RB bv = RB(TB::raw(b));
-      if constexpr (SUB) bv = RB(RB(0) - bv);
+      HF_CSIM_IF_CONSTEXPR(SUB) bv = RB(RB(0) - bv);
       hf::csim::shr_parts<WT> parts{WT(0), true, -1};
-      if constexpr (d > 0) {
+      HF_CSIM_IF_CONSTEXPR(d > 0) {
         const hf::csim::shr_parts<RB> p = hf::csim::shr_split(bv, d);
         parts = {WT(WT(V) + WT(p.q)), p.exact, p.half_cmp};
       } else {
@@ -359,12 +361,12 @@ HF_AP_FIXED_CMP(>=)
 /// is no ap_fixed + double arithmetic in Vitis either (it is ambiguous): convert one side.
 #define HF_AP_FIXED_FLOAT_CMP(OP)                                                                  \
   template <int W, int I, bool S, ap_q_mode Q, ap_o_mode O, int N, class F,                        \
-            std::enable_if_t<std::is_floating_point_v<F>, int> = 0>                               \
+            std::enable_if_t<std::is_floating_point<F>::value, int> = 0>                               \
   inline bool operator OP(const ap_fixed_base<W, I, S, Q, O, N>& a, F f) {                         \
     return a.to_double() OP double(f);                                                             \
   }                                                                                                \
   template <int W, int I, bool S, ap_q_mode Q, ap_o_mode O, int N, class F,                        \
-            std::enable_if_t<std::is_floating_point_v<F>, int> = 0>                               \
+            std::enable_if_t<std::is_floating_point<F>::value, int> = 0>                               \
   inline bool operator OP(F f, const ap_fixed_base<W, I, S, Q, O, N>& a) {                         \
     return double(f) OP a.to_double();                                                             \
   }
@@ -391,15 +393,15 @@ std::string ap_fixed_base<W, I, S, Q, O, N>::to_string(int radix) const {
   using namespace hf::csim;
   if (radix != 10) return to_radix(u128(V) & (~u128(0) >> (128 - W)), W, radix);
   constexpr int F = W - I;
-  if constexpr (F <= 0) {
-    if constexpr (-F + W <= 127)
+  HF_CSIM_IF_CONSTEXPR(F <= 0) {
+    HF_CSIM_IF_CONSTEXPR(-F + W <= 127)
       return to_dec(i128(u128(V) << -F));
     else {
       char buf[64];
       std::snprintf(buf, sizeof buf, "%.17g", to_double());
       return buf;
     }
-  } else if constexpr (F > 124) {
+  } else HF_CSIM_IF_CONSTEXPR(F > 124) {
     char buf[64];
     std::snprintf(buf, sizeof buf, "%.17g", to_double());
     return buf;

@@ -27,7 +27,7 @@ struct ap_int_base {
 
   // ---- construction: every source is converted to W bits keeping the low bits ------------------
   constexpr ap_int_base() : V(0) {}
-  template <class T, std::enable_if_t<hf::csim::is_c_int_v<T>, int> = 0>
+  template <class T, std::enable_if_t<hf::csim::is_c_int<T>::value, int> = 0>
   constexpr ap_int_base(T v) : V(hf::csim::resize<W, S>(typename hf::csim::c_int_info<T>::raw(v))) {}
   /// From floating point: truncated toward zero like a C cast, then the low W bits.
   ap_int_base(double d) : V(hf::csim::from_double<W, 0, S, AP_TRN_ZERO, AP_WRAP>(d)) {}
@@ -135,11 +135,11 @@ struct ap_int_base {
     if (!S && sh >= B) r.V = 0;
     return r;
   }
-  template <class T, std::enable_if_t<hf::csim::is_c_int_v<T>, int> = 0>
+  template <class T, std::enable_if_t<hf::csim::is_c_int<T>::value, int> = 0>
   ap_int_base operator<<(T sh) const {
     return shl((long long)sh);
   }
-  template <class T, std::enable_if_t<hf::csim::is_c_int_v<T>, int> = 0>
+  template <class T, std::enable_if_t<hf::csim::is_c_int<T>::value, int> = 0>
   ap_int_base operator>>(T sh) const {
     return shr((long long)sh);
   }
@@ -202,7 +202,8 @@ using ap_int = ap_int_base<W, true>;
 template <int W>
 using ap_uint = ap_int_base<W, false>;
 
-namespace hf::csim {
+namespace hf {
+namespace csim {
 
 /// A writable view of bits hi..lo of an ap_int or ap_fixed (Vitis's ap_range_ref); reads as an
 /// ap_uint of the owner's width. hi < lo reads and writes the bits reversed, as in Vitis.
@@ -262,7 +263,7 @@ class range_ref {
   range_ref& operator=(const range_ref<O2>& r) {
     return set_raw(U(r.get_raw()));
   }
-  template <class T, std::enable_if_t<is_c_int_v<T>, int> = 0>
+  template <class T, std::enable_if_t<is_c_int<T>::value, int> = 0>
   range_ref& operator=(T v) {
     return set_raw(U(typename c_int_info<T>::raw(v)));
   }
@@ -295,7 +296,7 @@ class bit_ref {
   bool operator!() const { return !get(); }
   int length() const { return 1; }
   /// Any non-zero value sets the bit.
-  template <class T, std::enable_if_t<is_c_int_v<T>, int> = 0>
+  template <class T, std::enable_if_t<is_c_int<T>::value, int> = 0>
   bit_ref& operator=(T v) {
     return set(v != 0);
   }
@@ -337,7 +338,7 @@ struct int_operand<ap_int_base<W, S>> {
   static storage_t<W, S> raw(const ap_int_base<W, S>& x) { return x.V; }
 };
 template <class T>
-struct int_operand<T, std::enable_if_t<is_c_int_v<T>>> {
+struct int_operand<T, std::enable_if_t<is_c_int<T>::value>> {
   static constexpr bool ok = true, ap = false;
   static constexpr int w = c_int_info<T>::bits;
   static constexpr bool s = c_int_info<T>::sgn;
@@ -392,7 +393,7 @@ struct int_result<A, B,
 /// -1, 0, 1 comparing two raw integers of any of the four raw types by value.
 template <class A, class B>
 constexpr int cmp_raw(A a, B b) {
-  if constexpr (raw_info<A>::sgn == raw_info<B>::sgn && raw_info<A>::bits == raw_info<B>::bits) {
+  HF_CSIM_IF_CONSTEXPR(raw_info<A>::sgn == raw_info<B>::sgn && raw_info<A>::bits == raw_info<B>::bits) {
     return a < b ? -1 : (a > b ? 1 : 0);
   } else {
     const bool na = is_neg(a), nb = is_neg(b);
@@ -406,7 +407,8 @@ constexpr int cmp_raw(A a, B b) {
   }
 }
 
-}  // namespace hf::csim
+}  // namespace csim
+}  // namespace hf
 
 // ---- out-of-class members of ap_int_base ------------------------------------------------------
 
@@ -485,11 +487,11 @@ HF_AP_INT_CMP(>=)
 
 // With a float or double the ap_int converts to that type and C arithmetic applies (Vitis).
 #define HF_AP_INT_FLOAT_OP(OP, RET)                                                                \
-  template <int W, bool S, class F, std::enable_if_t<std::is_floating_point_v<F>, int> = 0>       \
+  template <int W, bool S, class F, std::enable_if_t<std::is_floating_point<F>::value, int> = 0>       \
   inline RET operator OP(const ap_int_base<W, S>& a, F f) {                                        \
     return F(a.V) OP f;                                                                            \
   }                                                                                                \
-  template <int W, bool S, class F, std::enable_if_t<std::is_floating_point_v<F>, int> = 0>       \
+  template <int W, bool S, class F, std::enable_if_t<std::is_floating_point<F>::value, int> = 0>       \
   inline RET operator OP(F f, const ap_int_base<W, S>& a) {                                        \
     return f OP F(a.V);                                                                            \
   }

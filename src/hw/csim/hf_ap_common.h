@@ -13,6 +13,16 @@
 #include <string>
 #include <type_traits>
 
+// `if constexpr` where the build is C++17 (our CMake build: a discarded branch is not even
+// instantiated, which keeps -Wextra quiet about e.g. `unsigned < 0` on the branch a type never
+// takes), a plain `if` on the same constant under C++14 (Vitis's front end): every branch here is
+// well-formed for every type, so both mean the same.
+#if __cplusplus >= 201703L
+#define HF_CSIM_IF_CONSTEXPR(...) if constexpr (__VA_ARGS__)
+#else
+#define HF_CSIM_IF_CONSTEXPR(...) if (__VA_ARGS__)
+#endif
+
 // Quantisation and overflow modes, spelled and ordered as Vitis declares them (global namespace).
 enum ap_q_mode { AP_RND, AP_RND_ZERO, AP_RND_MIN_INF, AP_RND_INF, AP_RND_CONV, AP_TRN, AP_TRN_ZERO };
 enum ap_o_mode { AP_SAT, AP_SAT_ZERO, AP_SAT_SYM, AP_WRAP, AP_WRAP_SM };
@@ -25,7 +35,8 @@ struct ap_int_base;
 template <int W, int I, bool S, ap_q_mode Q, ap_o_mode O, int N>
 struct ap_fixed_base;
 
-namespace hf::csim {
+namespace hf {
+namespace csim {
 
 __extension__ typedef __int128 i128;
 __extension__ typedef unsigned __int128 u128;
@@ -81,7 +92,7 @@ using wide_u_t = std::conditional_t<(raw_info<A>::bits > 64 || raw_info<B>::bits
 
 template <class R>
 constexpr bool is_neg(R r) {
-  if constexpr (raw_info<R>::sgn)
+  HF_CSIM_IF_CONSTEXPR(raw_info<R>::sgn)
     return r < 0;
   else
     return (void)r, false;
@@ -101,12 +112,12 @@ constexpr double pow2(int e) {
 // ---- C integer types: an int acts as ap_int<32>, a bool as ap_uint<1> (Vitis) ----------------
 
 template <class T>
-constexpr bool is_c_int_v = std::is_integral_v<T> && sizeof(T) <= 8;
+struct is_c_int : std::integral_constant<bool, std::is_integral<T>::value && sizeof(T) <= 8> {};
 
 template <class T>
 struct c_int_info {
-  static constexpr int bits = std::is_same_v<T, bool> ? 1 : int(sizeof(T) * 8);
-  static constexpr bool sgn = std::is_signed_v<T>;
+  static constexpr int bits = std::is_same<T, bool>::value ? 1 : int(sizeof(T) * 8);
+  static constexpr bool sgn = std::is_signed<T>::value;
   using raw = std::conditional_t<sgn, int64_t, uint64_t>;
 };
 
@@ -118,14 +129,14 @@ constexpr storage_t<W, S> wrap_bits(U u) {
   constexpr int B = raw_info<U>::bits;
   static_assert(W <= B, "wrap_bits: work type narrower than the target");
   using T = storage_t<W, S>;
-  if constexpr (S) {
+  HF_CSIM_IF_CONSTEXPR(S) {
     using SU = typename raw_info<U>::S;
-    if constexpr (W == B)
+    HF_CSIM_IF_CONSTEXPR(W == B)
       return T(SU(u));
     else
       return T(SU(u << (B - W)) >> (B - W));  // arithmetic shift re-extends the sign (GCC/Clang)
   } else {
-    if constexpr (W == B)
+    HF_CSIM_IF_CONSTEXPR(W == B)
       return T(u);
     else
       return T(u & (~U(0) >> (B - W)));
@@ -144,14 +155,14 @@ constexpr storage_t<W, S> max_raw() {
   using T = storage_t<W, S>;
   using U = typename raw_info<T>::U;
   constexpr int B = raw_info<T>::bits;
-  if constexpr (S && W == 1)
+  HF_CSIM_IF_CONSTEXPR(S && W == 1)
     return T(0);
   else
     return T(~U(0) >> (B - W + (S ? 1 : 0)));
 }
 template <int W, bool S>
 constexpr storage_t<W, S> min_raw() {
-  if constexpr (S)
+  HF_CSIM_IF_CONSTEXPR(S)
     return storage_t<W, S>(-max_raw<W, S>() - 1);
   else
     return storage_t<W, S>(0);
@@ -163,7 +174,7 @@ constexpr bool fits(R q, int W, bool S) {
   constexpr int RB = raw_info<R>::bits;
   using U = typename raw_info<R>::U;
   if (W <= 0) return q == 0;
-  if constexpr (raw_info<R>::sgn) {
+  HF_CSIM_IF_CONSTEXPR(raw_info<R>::sgn) {
     if (q < 0) {
       if (!S) return false;
       if (W >= RB) return true;
@@ -194,7 +205,7 @@ constexpr shr_parts<R> shr_split(R r, int d) {
     return {q, rem == 0, rem < half ? -1 : (rem == half ? 0 : 1)};
   }
   // |r / 2^d| < 1: the quotient is 0 or -1 and the remainder is r or 2^d + r.
-  if constexpr (raw_info<R>::sgn) {
+  HF_CSIM_IF_CONSTEXPR(raw_info<R>::sgn) {
     if (r >= 0) return {R(0), r == 0, -1};
     const bool tie = d == B && r == R(U(1) << (B - 1));
     return {R(-1), false, tie ? 0 : 1};
@@ -227,9 +238,9 @@ constexpr R round_inc(const shr_parts<R>& s, bool neg) {
 template <int W, bool S, ap_o_mode O>
 constexpr storage_t<W, S> sat_raw(bool neg) {
   using T = storage_t<W, S>;
-  if constexpr (O == AP_SAT_ZERO)
+  HF_CSIM_IF_CONSTEXPR(O == AP_SAT_ZERO)
     return T(0);
-  else if constexpr (O == AP_SAT_SYM && S)
+  else HF_CSIM_IF_CONSTEXPR(O == AP_SAT_SYM && S)
     return neg ? T(-max_raw<W, S>()) : max_raw<W, S>();
   else
     return neg ? min_raw<W, S>() : max_raw<W, S>();
@@ -244,7 +255,7 @@ inline storage_t<W, S> quantize_range(R r, int k);
 /// when reached exactly, becomes -max.
 template <int W, bool S, ap_q_mode Q, ap_o_mode O, class R>
 inline storage_t<W, S> quantize(R r, int k) {
-  if constexpr (O == AP_SAT_SYM && S) {
+  HF_CSIM_IF_CONSTEXPR(O == AP_SAT_SYM && S) {
     const storage_t<W, S> v = quantize_range<W, S, Q, O>(r, k);
     return v == min_raw<W, S>() ? storage_t<W, S>(-max_raw<W, S>()) : v;
   } else {
@@ -258,7 +269,7 @@ inline storage_t<W, S> quantize_range(R r, int k) {
   using U = wide_u_t<R, storage_t<W, S>>;
   const bool neg = is_neg(r);
   if (k >= 0) {
-    if constexpr (O != AP_WRAP) {
+    HF_CSIM_IF_CONSTEXPR(O != AP_WRAP) {
       if (!fits(r, W - k, S)) return sat_raw<W, S, O>(neg);
     }
     if (k >= raw_info<U>::bits) return storage_t<W, S>(0);
@@ -266,7 +277,7 @@ inline storage_t<W, S> quantize_range(R r, int k) {
   }
   const shr_parts<R> s = shr_split(r, -k);
   const R q = R(s.q + round_inc<Q>(s, neg));
-  if constexpr (O != AP_WRAP) {
+  HF_CSIM_IF_CONSTEXPR(O != AP_WRAP) {
     if (!fits(q, W, S)) return sat_raw<W, S, O>(neg);
   }
   return wrap_bits<W, S>(U(q));
@@ -280,10 +291,12 @@ inline storage_t<W, S> from_double(double x) {
   if (x != x) return T(0);
   // Fast path: x * 2^F is exact (a power-of-two scale, no underflow) and fits an int64, so the
   // floor, the "dropped bits are zero" test and the tie test are plain double compares.
-  if constexpr (F >= -960 && F <= 960) {
+  HF_CSIM_IF_CONSTEXPR(F >= -960 && F <= 960) {
     constexpr double scale = pow2(F);
     const double y = x * scale;
-    if (y > -0x1p62 && y < 0x1p62 && (F >= 0 || x == 0.0 || std::fabs(x) >= 0x1p-60)) {
+    // 2^62 and 2^-60 (hexadecimal float literals are C++17)
+    constexpr double k2p62 = 4611686018427387904.0, k2m60 = pow2(-60);
+    if (y > -k2p62 && y < k2p62 && (F >= 0 || x == 0.0 || std::fabs(x) >= k2m60)) {
       const int64_t t = int64_t(y);  // toward zero
       const int64_t fl = t - int64_t(y < double(t));
       const bool exact = y == double(fl);
@@ -294,7 +307,7 @@ inline storage_t<W, S> from_double(double x) {
     }
   }
   if (std::isinf(x)) {
-    if constexpr (O == AP_WRAP) return T(0);
+    HF_CSIM_IF_CONSTEXPR(O == AP_WRAP) return T(0);
     return sat_raw<W, S, O>(x < 0);
   }
   int e = 0;
@@ -306,7 +319,7 @@ inline storage_t<W, S> from_double(double x) {
 /// raw * 2^-F as a double (correctly rounded: one rounding of the integer, then an exact scale).
 template <int F, class R>
 inline double to_double(R raw) {
-  if constexpr (F >= -1000 && F <= 1000)
+  HF_CSIM_IF_CONSTEXPR(F >= -1000 && F <= 1000)
     return double(raw) * pow2(-F);
   else
     return std::ldexp(double(raw), -F);
@@ -315,7 +328,7 @@ inline double to_double(R raw) {
 /// raw * 2^-F as a float, rounded once (a float built from a double could round twice).
 template <int F, class R>
 inline float to_float(R raw) {
-  if constexpr (F >= -100 && F <= 100) {
+  HF_CSIM_IF_CONSTEXPR(F >= -100 && F <= 100) {
     constexpr float scale = float(pow2(-F));
     return float(raw) * scale;
   } else {
@@ -327,12 +340,12 @@ inline float to_float(R raw) {
 template <int F, class R>
 inline i128 int_part(R raw) {
   constexpr int B = raw_info<R>::bits;
-  if constexpr (F <= 0) {
-    if constexpr (-F >= 128)
+  HF_CSIM_IF_CONSTEXPR(F <= 0) {
+    HF_CSIM_IF_CONSTEXPR(-F >= 128)
       return 0;
     else
       return i128(u128(raw) << (-F));
-  } else if constexpr (F >= B) {
+  } else HF_CSIM_IF_CONSTEXPR(F >= B) {
     return 0;
   } else {
     R q = R(raw >> F);
@@ -374,4 +387,5 @@ class range_ref;
 template <class O>
 class bit_ref;
 
-}  // namespace hf::csim
+}  // namespace csim
+}  // namespace hf

@@ -31,7 +31,8 @@ inline double ceil(double x) { return std::ceil(x); }
 
 }  // namespace hls
 
-namespace hf::csim {
+namespace hf {
+namespace csim {
 
 /// floor(sqrt(n)) for a 128-bit n: a floating estimate, then exact integer correction.
 inline hf::csim::u128 isqrt(hf::csim::u128 n) {
@@ -51,7 +52,8 @@ inline hf::csim::u128 isqrt(hf::csim::u128 n) {
   return r;
 }
 
-}  // namespace hf::csim
+}  // namespace csim
+}  // namespace hf
 
 namespace hls {
 
@@ -64,9 +66,9 @@ ap_fixed_base<W, I, S, Q, O, N> sqrt(const ap_fixed_base<W, I, S, Q, O, N>& x) {
   using T = ap_fixed_base<W, I, S, Q, O, N>;
   if (x.V <= 0) return T();
   u128 n = u128(x.V);
-  if constexpr (F > 0)
+  HF_CSIM_IF_CONSTEXPR(F > 0)
     n <<= F;
-  else if constexpr (F < 0)
+  else HF_CSIM_IF_CONSTEXPR(F < 0)
     n = -F >= 128 ? u128(0) : u128(n >> -F);  // floor(sqrt(floor(y))) == floor(sqrt(y))
   // The root of a value that fits W bits fits W bits (sqrt(y) <= y for y >= 1, < 1 otherwise
   // with F >= 0), so setting the raw bits is exact.

@@ -13,7 +13,8 @@
 #include "hw/hw_types.hpp"
 #include "kernels/bilateral_filter/bilateral_filter_pixel.hpp"
 
-namespace hf::hw {
+namespace hf {
+namespace hw {
 
 /// Range weight exp(-u), u = d^2 / (2 e_delta^2), with the HLS exp core.
 struct BilateralExactRange {
@@ -120,4 +121,5 @@ bf_spatial:
   }
 }
 
-}  // namespace hf::hw
+}  // namespace hw
+}  // namespace hf

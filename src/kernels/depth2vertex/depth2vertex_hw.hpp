@@ -11,7 +11,8 @@
 #include "hw/word_pack.hpp"
 #include "kernels/depth2vertex/depth2vertex_math.hpp"
 
-namespace hf::hw {
+namespace hf {
+namespace hw {
 
 template <int MAX_ROWS, int MAX_COLS>
 void depth2vertex_hw(hls::stream<float>& in, hls::stream<ap_uint<128> >& out, int rows, int cols, float fx, float fy,
@@ -40,4 +41,5 @@ d2v_rows:
   }
 }
 
-}  // namespace hf::hw
+}  // namespace hw
+}  // namespace hf

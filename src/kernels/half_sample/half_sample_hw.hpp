@@ -15,7 +15,8 @@
 #include "hw/word_pack.hpp"
 #include "kernels/half_sample/half_sample_math.hpp"
 
-namespace hf::hw {
+namespace hf {
+namespace hw {
 
 constexpr int kHalfSampleInLanes = 4;   ///< float depths per input word
 constexpr int kHalfSampleOutLanes = 2;  ///< float depths per output word
@@ -101,4 +102,5 @@ hs_rows:
   }
 }
 
-}  // namespace hf::hw
+}  // namespace hw
+}  // namespace hf

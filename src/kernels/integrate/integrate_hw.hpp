@@ -14,7 +14,8 @@
 #include "hw/hw_types.hpp"
 #include "kernels/integrate/integrate_voxel_math.hpp"
 
-namespace hf::hw {
+namespace hf {
+namespace hw {
 
 /// What stays fixed over one call (s_axilite registers of the top).
 struct IntegrateHwParams {
@@ -212,4 +213,5 @@ integrate_voxels:
   visited = static_cast<unsigned>(count);
 }
 
-}  // namespace hf::hw
+}  // namespace hw
+}  // namespace hf

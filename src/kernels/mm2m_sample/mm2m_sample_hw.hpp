@@ -14,7 +14,8 @@
 #include "hw/word_pack.hpp"
 #include "kernels/mm2m_sample/mm2m_sample_math.hpp"
 
-namespace hf::hw {
+namespace hf {
+namespace hw {
 
 constexpr int kMm2mInLanes = 8;   ///< uint16 pixels per input word
 constexpr int kMm2mOutLanes = 4;  ///< float pixels per output word
@@ -88,4 +89,5 @@ mm2m_rows:
   }
 }
 
-}  // namespace hf::hw
+}  // namespace hw
+}  // namespace hf

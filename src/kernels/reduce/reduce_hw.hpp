@@ -10,7 +10,8 @@
 #include "hw/hw_types.hpp"
 #include "kernels/reduce/reduce_math.hpp"
 
-namespace hf::hw {
+namespace hf {
+namespace hw {
 
 /// The kernel stage: n TrackWords in, then the 32 sums out in reduce_math's order.
 template <int MAX_PIXELS>
@@ -60,4 +61,5 @@ reduce_out:
   }
 }
 
-}  // namespace hf::hw
+}  // namespace hw
+}  // namespace hf

@@ -8,7 +8,8 @@
 
 #include "kernels/reduce/reduce_math.hpp"
 
-namespace hf::fast_detail {
+namespace hf {
+namespace fast_detail {
 
 /// Two doubles, one per pixel (GCC/Clang vector extension: SSE2 on x86-64, NEON on AArch64).
 typedef double Lane2 __attribute__((vector_size(16)));
@@ -71,4 +72,5 @@ inline double* thread_row_sums(int rows) {
   return buf.data();
 }
 
-}  // namespace hf::fast_detail
+}  // namespace fast_detail
+}  // namespace hf

@@ -11,7 +11,8 @@
 #include "hw/word_pack.hpp"
 #include "kernels/vertex2normal/vertex2normal_math.hpp"
 
-namespace hf::hw {
+namespace hf {
+namespace hw {
 
 /// The invalid-normal marker (x component) of hlsfusion/kernels.hpp's kInvalidNormal, which this
 /// header cannot include (it pulls in Eigen); the driver checks the two agree.
@@ -34,4 +35,5 @@ void vertex2normal_hw(hls::stream<ap_uint<128> >& in, hls::stream<ap_uint<128> >
                                                                               Vertex2NormalUnpack(), Vertex2NormalPE());
 }
 
-}  // namespace hf::hw
+}  // namespace hw
+}  // namespace hf

@@ -1,0 +1,33 @@
+#!/usr/bin/env bash
+# What Vitis HLS's front end sees: it takes C++11/14 through clang. Every synthesizable source
+# (the kernels' designs and tops, src/hw's building blocks), our C-simulation headers and every
+# hls/ testbench must compile as C++14, with C++17 extensions (nested namespace definitions,
+# if constexpr, inline variables, ...) as errors, since clang would otherwise accept them in C++14
+# mode with a warning. Sizes are the synthesis defaults of src/hw/hw_limits.hpp (no -D), as
+# run_hls.tcl compiles them. Usage: scripts/check_cxx14.sh [clang++]
+# ctest runs it (hls_sources_compile_as_cxx14); without clang++ it says SKIPPED and succeeds.
+set -uo pipefail
+cd "$(dirname "$0")/.."
+cxx="${1:-}"
+if [ -z "$cxx" ]; then
+  for c in clang++ clang++-14 clang++-15 clang++-16 clang++-17 clang++-18; do
+    if command -v "$c" >/dev/null 2>&1; then cxx="$c"; break; fi
+  done
+fi
+if [ -z "$cxx" ] || ! command -v "$cxx" >/dev/null 2>&1; then
+  echo "check_cxx14: SKIPPED: no clang++ on PATH (Debian: apt-get install clang)"
+  exit 0
+fi
+files=(src/kernels/*/*_hw.hpp src/kernels/*/*_top.hpp src/kernels/*/*_top.cpp src/hw/*.hpp src/hw/csim/*.h hls/*/*_tb.cpp)
+flags=(-std=c++14 -fsyntax-only -x c++ -Werror=c++17-extensions -Werror=c++1z-extensions -Wno-unknown-pragmas
+       -Wno-pragma-once-outside-header -Isrc -Iinclude -Isrc/hw/csim -DHF_CSIM_OURS=1)
+failed=0
+for f in "${files[@]}"; do
+  if ! out=$("$cxx" "${flags[@]}" "$f" 2>&1); then
+    echo "check_cxx14: FAILED: $f"
+    echo "$out" | head -20
+    failed=$((failed + 1))
+  fi
+done
+echo "check_cxx14: ${#files[@]} files with $cxx -std=c++14: $failed failed"
+[ "$failed" -eq 0 ]
