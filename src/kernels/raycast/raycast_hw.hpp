@@ -13,15 +13,15 @@
 //    p = origin + dir t, s = p / voxel - 0.5): ray parameters held as fixed point but rounded as
 //    float, so every sample sits where ref's does. From the cell on, all is fixed point: floor
 //    and weights (ray_sdf_t), the int16 corners, trilinear, the 0.8 / sign decisions.
-//    Voxels come from a brick cache: bricks of 8^3 trilinear cells stored with a one-voxel apron
-//    (9^3 voxels), so a sample reads one brick; each brick is split into 8 parity banks
-//    (x&1, y&1, z&1), so the 2x2x2 corners of any cell sit in 8 different banks and are read in
-//    one cycle. 8 sets x 4 ways (LRU) = 32 bricks (2 ways thrash: 64 interleaved rays need
-//    several bricks of one set at once). The cache does not block: on a miss the slot loses its
-//    turn and the refill engine, beside the march, fetches the brick (the AXI latency, then one
+//    Voxels come from a brick cache (src/hw/brick_cache.hpp): bricks of 8^3 trilinear cells stored
+//    with a one-voxel apron (9^3 voxels), so a sample reads one brick; each brick is split into 8
+//    parity banks (x&1, y&1, z&1), so the 2x2x2 corners of any cell sit in 8 different banks and
+//    are read in one cycle. 8 sets x 4 ways (LRU) = 32 bricks (2 ways thrash: 64 interleaved rays
+//    need several bricks of one set at once). The cache does not block: on a miss the slot loses
+//    its turn and the refill engine, beside the march, fetches the brick (the AXI latency, then one
 //    voxel per iteration: 729 voxels in the volume's x-fastest layout, 81 bursts of 9) while the
-//    other rays go on sampling; the slot hits on a later turn. (Stopping the march for each
-//    refill instead costs 35 % more cycles on the lr2 frames.)
+//    other rays go on sampling; the slot hits on a later turn. (Stopping the march for each refill
+//    instead costs 35 % more cycles on the lr2 frames.)
 //    Empty-space skipping: a bitmap of bricks (one bit per brick of cells, loaded on chip at the
 //    start) marks bricks whose voxels are all >= kSkipTsdfPacked; a march sample there is >= 0.81
 //    whatever its position, so it neither stops the ray nor switches to fine steps, and is
@@ -43,26 +43,24 @@
 #include <hls_stream.h>
 
 #include "hlsfusion/vec.hpp"
+#include "hw/brick_cache.hpp"
+#include "hw/hw_limits.hpp"
 #include "hw/hw_types.hpp"
 #include "kernels/raycast/raycast_core.hpp"
 
-namespace hf::hw {
+namespace hf {
+namespace hw {
 
-constexpr int kRaycastMaxRows = 480;
-constexpr int kRaycastMaxCols = 640;
-constexpr int kRaycastMaxRes = 512;  ///< volume resolution (voxels per side)
+constexpr int kRaycastMaxRows = kHwMaxRows;
+constexpr int kRaycastMaxCols = kHwMaxCols;
+constexpr int kRaycastMaxRes = kHwMaxVolumeRes;  ///< volume resolution (voxels per side)
 constexpr int kRaycastTile = 32;     ///< rays are generated in tiles of 32x32 pixels
 constexpr int kRaycastSlots = 64;    ///< rays in flight in the march (HLS DEPENDENCE distance below)
 constexpr int kRaycastBrickShift = 3;
 constexpr int kRaycastBrick = 1 << kRaycastBrickShift;   ///< cells per brick side
-constexpr int kRaycastBrickSide = kRaycastBrick + 1;     ///< stored voxels per side (apron)
-constexpr int kRaycastBrickVoxels = kRaycastBrickSide * kRaycastBrickSide * kRaycastBrickSide;  // 729
-constexpr int kRaycastBankSide = (kRaycastBrickSide + 1) / 2;                                  // 5
-constexpr int kRaycastBankWords = kRaycastBankSide * kRaycastBankSide * kRaycastBankSide;      // 125
 constexpr int kRaycastCacheSets = 8;
 constexpr int kRaycastCacheWays = 4;
-constexpr int kRaycastCacheBricks = kRaycastCacheSets * kRaycastCacheWays;
-constexpr int kRaycastMaxBricks = kRaycastMaxRes / kRaycastBrick;  ///< bricks per side (64)
+constexpr int kRaycastMaxBricks = kRaycastMaxRes / kRaycastBrick;  ///< bricks per side
 constexpr int kRaycastEmptyWords = kRaycastMaxBricks * kRaycastMaxBricks * kRaycastMaxBricks / 32;
 constexpr int kRaycastPosBias = 2048;  ///< s + bias >= 0 for every sample (ray_pos_t's range)
 constexpr float kRaycastInvalidNormal = -2.0f;  ///< kernels.hpp kInvalidNormal
@@ -78,6 +76,18 @@ constexpr double kRaycastSkipMargin = 1.0 / 1024;
 /// Packed tsdf below which a sample switches to fine steps: 0.8f x 32766 (ref compares the float
 /// tsdf with 0.8f).
 constexpr double kRaycastFinePacked = static_cast<double>(0.8f) * 32766.0;
+
+/// The brick cache of packed tsdf voxels (src/hw/brick_cache.hpp): 8^3-cell bricks as 9^3
+/// voxels in 8 parity banks, 8 sets x 4 ways, refills after the DRAM latency.
+typedef BrickCache<short, kRaycastBrickShift, kRaycastCacheSets, kRaycastCacheWays, kRaycastDramLatency>
+    RayBrickCache;
+
+/// The refill engine's view of the volume: voxel (x, y, z)'s packed tsdf.
+struct RayVolumeTsdf {
+  const VoxelWord* volume;
+  int n;
+  short operator()(int x, int y, int z) const { return volume[x + n * (y + n * z)].tsdf; }
+};
 
 /// The call's scalars (s_axilite). Floats are the values ref computes with.
 struct RaycastArgs {
@@ -110,8 +120,6 @@ struct RayHit {
   float vertex[3];
   ray_sdf_t grad[3];  ///< unnormalised gradient (packed tsdf per two voxels)
 };
-
-enum RefillState { kRefillIdle = 0, kRefillLatency = 1, kRefillVoxels = 2 };
 
 enum RaySlotState { kRayIdle = 0, kRayFirst = 1, kRayMarch = 2, kRayReeval = 3, kRayGrad = 4 };
 
@@ -232,46 +240,14 @@ inline ray_param_t ray_next_t(const ray_param_t& t, const ray_param_t& step) {
   return ray_param_t(ray_param_t(t + step).to_float());
 }
 
-/// LRU ages of a set: the way used becomes 0 (most recent), the younger ones age by one.
-inline void ray_lru_touch(int (&age)[kRaycastCacheBricks], int set, int way) {
-  const int used = age[set * kRaycastCacheWays + way];
-lru_ways:
-  for (int w = 0; w < kRaycastCacheWays; ++w) {
-    // clang-format off
-#pragma HLS LOOP_TRIPCOUNT min=4 max=4
-#pragma HLS UNROLL
-    // clang-format on
-    int& g = age[set * kRaycastCacheWays + w];
-    if (w == way) {
-      g = 0;
-    } else if (g < used) {
-      ++g;
-    }
-  }
-}
-
 /// Cache set of a brick: a hash that spreads a ray front's neighbouring bricks over the sets.
 inline int ray_cache_set(int bx, int by, int bz) { return (bx ^ (by * 5) ^ (bz * 11)) & (kRaycastCacheSets - 1); }
 
-/// The 8 corners of cell (lx, ly, lz) (brick-local, 0..7) of cache entry e, one from each parity
-/// bank, interpolated (raycast_core.hpp trilinear) at weights (fx, fy, fz).
-inline ray_sdf_t ray_interp(const short (&bank)[8][kRaycastCacheBricks * kRaycastBankWords], int e, const int (&l)[3],
-                            const ray_sdf_t (&f)[3]) {
+/// The 8 corners of cell l (brick-local, 0..7) of cache entry e, interpolated (raycast_core.hpp
+/// trilinear) at weights f.
+inline ray_sdf_t ray_interp(const RayBrickCache& cache, int e, const int (&l)[3], const ray_sdf_t (&f)[3]) {
   ray_sdf_t c[2][2][2];
-bank_reads:
-  for (int b = 0; b < 8; ++b) {
-    // clang-format off
-#pragma HLS LOOP_TRIPCOUNT min=8 max=8
-#pragma HLS UNROLL
-    // clang-format on
-    // Bank b holds the voxels whose parities are (b & 1, b >> 1 & 1, b >> 2 & 1); the corner of
-    // the cell with those parities is at offset d = parity ^ (l & 1) on each axis.
-    const int px = b & 1, py = (b >> 1) & 1, pz = (b >> 2) & 1;
-    const int dx = px ^ (l[0] & 1), dy = py ^ (l[1] & 1), dz = pz ^ (l[2] & 1);
-    const int addr = e * kRaycastBankWords + ((l[0] + dx) >> 1) +
-                     kRaycastBankSide * (((l[1] + dy) >> 1) + kRaycastBankSide * ((l[2] + dz) >> 1));
-    c[dz][dy][dx] = bank[b][addr];
-  }
+  cache.corners(e, l, c);
   return trilinear(c, f[0], f[1], f[2]);
 }
 
@@ -298,26 +274,10 @@ load_empty:
     empty[w] = empty_bricks[w];
   }
 
-  // The brick cache: 8 parity banks x (32 bricks x 125 voxels), tags and LRU ages per entry.
-  short bank[8][kRaycastCacheBricks * kRaycastBankWords];
-  // clang-format off
-#pragma HLS ARRAY_PARTITION variable=bank complete dim=1
-  // clang-format on
-  int tag[kRaycastCacheBricks];
-  int age[kRaycastCacheBricks];
-  // clang-format off
-#pragma HLS ARRAY_PARTITION variable=tag complete
-#pragma HLS ARRAY_PARTITION variable=age complete
-  // clang-format on
-init_tags:
-  for (int e = 0; e < kRaycastCacheBricks; ++e) {
-    // clang-format off
-#pragma HLS LOOP_TRIPCOUNT min=32 max=32
-#pragma HLS UNROLL
-    // clang-format on
-    tag[e] = -1;
-    age[e] = e % kRaycastCacheWays;
-  }
+  // The brick cache (its constructor partitions the banks, tags and ages) and its refill
+  // engine's source, the volume in DRAM.
+  RayBrickCache cache;
+  const RayVolumeTsdf source = {volume, n};
 
   RaySlot slot[kRaycastSlots];
   // 64 entries of ~850 bits: distributed RAM (as BRAM it would take 24 blocks for its width).
@@ -334,10 +294,7 @@ init_slots:
   }
 
   int issued = 0, finished = 0, cur = 0;
-  // The refill engine: idle, waiting out the DRAM latency, or writing one voxel per iteration.
-  int rf_state = kRefillIdle, rf_count = 0;
-  int rf_entry = 0, rf_brick = 0, rf_x0 = 0, rf_y0 = 0, rf_z0 = 0, ri = 0, rj = 0, rk = 0;
-  unsigned steps = 0, fetches = 0;
+  unsigned steps = 0;
 
 march:
   while (finished < total) {
@@ -345,7 +302,7 @@ march:
 #pragma HLS LOOP_TRIPCOUNT min=76800 max=40000000
 #pragma HLS PIPELINE II=1
 #pragma HLS DEPENDENCE variable=slot inter distance=64 true
-#pragma HLS DEPENDENCE variable=bank inter false
+#pragma HLS DEPENDENCE variable=cache.bank inter false
     // clang-format on
     ++steps;
     RaySlot r = slot[cur];
@@ -416,34 +373,15 @@ march:
       ray_sdf_t v = 0;
       if (!vouched) {
         const int set = ray_cache_set(bc[0], bc[1], bc[2]);
-        int way = -1, victim = 0;
-      cache_ways:
-        for (int w = 0; w < kRaycastCacheWays; ++w) {
-          // clang-format off
-#pragma HLS LOOP_TRIPCOUNT min=4 max=4
-#pragma HLS UNROLL
-          // clang-format on
-          if (tag[set * kRaycastCacheWays + w] == brick) way = w;
-          if (age[set * kRaycastCacheWays + w] == kRaycastCacheWays - 1) victim = w;
-        }
+        int victim = 0;
+        const int way = cache.lookup(set, brick, victim);
         if (way >= 0) {
-          ray_lru_touch(age, set, way);
-          v = ray_interp(bank, set * kRaycastCacheWays + way, l, f);
+          cache.touch(set, way);
+          v = ray_interp(cache, set * kRaycastCacheWays + way, l, f);
         } else {
           wait = true;
-          if (rf_state == kRefillIdle) {
-            // Miss with the engine free: refill the LRU way (invalid until its last voxel).
-            ray_lru_touch(age, set, victim);
-            ++fetches;
-            rf_state = kRefillLatency;
-            rf_count = kRaycastDramLatency;
-            rf_entry = set * kRaycastCacheWays + victim;
-            tag[rf_entry] = -1;
-            rf_brick = brick;
-            rf_x0 = bc[0] << kRaycastBrickShift;
-            rf_y0 = bc[1] << kRaycastBrickShift;
-            rf_z0 = bc[2] << kRaycastBrickShift;
-          }
+          // Miss with the engine free: refill the LRU way (invalid until its last voxel).
+          if (cache.refill_idle()) cache.start_refill(set, victim, brick, bc[0], bc[1], bc[2]);
         }
       }
       if (!wait) {
@@ -573,34 +511,10 @@ march:
 
     // The refill engine, beside the march (hit under miss): the DRAM latency, then one voxel per
     // iteration (x fastest: 81 bursts of 9 voxels).
-    if (rf_state == kRefillLatency) {
-      if (--rf_count == 0) rf_state = kRefillVoxels;
-    } else if (rf_state == kRefillVoxels) {
-      const int x = rf_x0 + ri < n - 1 ? rf_x0 + ri : n - 1;
-      const int y = rf_y0 + rj < n - 1 ? rf_y0 + rj : n - 1;
-      const int z = rf_z0 + rk < n - 1 ? rf_z0 + rk : n - 1;
-      const VoxelWord vw = volume[x + n * (y + n * z)];
-      const int b = (ri & 1) | (rj & 1) << 1 | (rk & 1) << 2;
-      bank[b][rf_entry * kRaycastBankWords + (ri >> 1) + kRaycastBankSide * ((rj >> 1) + kRaycastBankSide * (rk >> 1))] =
-          vw.tsdf;
-      if (++ri == kRaycastBrickSide) {
-        ri = 0;
-        if (++rj == kRaycastBrickSide) {
-          rj = 0;
-          if (++rk == kRaycastBrickSide) {
-            // Complete: valid, and most recently used, so that the next refill cannot evict it
-            // before the waiting slot's next turn.
-            rk = 0;
-            rf_state = kRefillIdle;
-            tag[rf_entry] = rf_brick;
-            ray_lru_touch(age, rf_entry / kRaycastCacheWays, rf_entry % kRaycastCacheWays);
-          }
-        }
-      }
-    }
+    cache.refill_step(source, n);
   }
   *steps_out = steps;
-  *fetches_out = fetches;
+  *fetches_out = cache.refills();
 }
 
 // ---- write ----------------------------------------------------------------------------------
@@ -642,4 +556,5 @@ write_pixels:
   }
 }
 
-}  // namespace hf::hw
+}  // namespace hw
+}  // namespace hf
