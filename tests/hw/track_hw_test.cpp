@@ -93,7 +93,7 @@ TEST(TrackHw, IdenticalMapsGiveZeroError) {
 }
 
 // A large motion (frame 40 against frame 0's model, from its true pose, so that each pixel
-// projects where the model saw it) with a small window: many projections land outside it. Each is counted (the call's stats and counters()) and its pixel
+// projects where the model saw it) with a small window: many projections land outside it. Each is counted (the call's stats and ctx.counters) and its pixel
 // is invalid (-3); every other pixel is what the never-missing window gives.
 TEST(TrackHw, ScratchpadMissesAreCountedAndInvalid) {
   hw::HwContext ctx;  // this test's own hw buffers and counts
