@@ -53,11 +53,12 @@ foreach(tb ${HF_HLS_TBS})
   get_filename_component(name ${tb} NAME_WE)
   get_filename_component(dir ${tb} DIRECTORY)
   get_filename_component(kernel ${dir} NAME)
-  # hls/arch_<a>/: the chapter-5 architectures, whose tops live in src/fpga/arch/arch_<a>_top.cpp.
+  # hls/arch_<a>/: the chapter-5 architectures, whose tops live in src/fpga/arch/arch_<a>_top.cpp;
+  # hls/<kernel>/: the kernel's top beside its design.
   if(kernel MATCHES "^arch_")
     set(top ${PROJECT_SOURCE_DIR}/src/fpga/arch/${kernel}_top.cpp)
   else()
-    set(top ${PROJECT_SOURCE_DIR}/src/hw/top/${kernel}_top.cpp)
+    set(top ${PROJECT_SOURCE_DIR}/src/kernels/${kernel}/${kernel}_top.cpp)
   endif()
   add_executable(hls_${name} ${tb} ${top})
   target_include_directories(hls_${name} PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/include)
@@ -69,3 +70,12 @@ endforeach()
 add_test(NAME hls_target_skips_without_vitis
          COMMAND env PATH=/usr/bin:/bin ${PROJECT_SOURCE_DIR}/scripts/run_hls.sh)
 set_tests_properties(hls_target_skips_without_vitis PROPERTIES LABELS unit PASS_REGULAR_EXPRESSION "SKIPPED")
+# What Vitis's front end sees: the designs, tops, src/hw, our csim headers and every hls/ testbench
+# compile with clang++ -std=c++14, C++17 extensions as errors (SKIPPED without clang++).
+add_test(NAME hls_sources_compile_as_cxx14 COMMAND ${PROJECT_SOURCE_DIR}/scripts/check_cxx14.sh)
+set_tests_properties(hls_sources_compile_as_cxx14 PROPERTIES LABELS unit SKIP_REGULAR_EXPRESSION "SKIPPED")
+# Targets export only include/: the CLI sees src/ for io/ and eval/ alone, never the kernels' or
+# the hw building blocks' internals (grep finds no such include: the test passes on no match).
+add_test(NAME apps_use_no_kernel_internals
+         COMMAND grep -rnE "#include \"(kernels|hw)/" ${PROJECT_SOURCE_DIR}/apps)
+set_tests_properties(apps_use_no_kernel_internals PROPERTIES LABELS unit WILL_FAIL TRUE)
