@@ -18,7 +18,11 @@ if [ -z "$cxx" ] || ! command -v "$cxx" >/dev/null 2>&1; then
   echo "check_cxx14: SKIPPED: no clang++ on PATH (Debian: apt-get install clang)"
   exit 0
 fi
-files=(src/kernels/*/*_hw.hpp src/kernels/*/*_top.hpp src/kernels/*/*_top.cpp src/hw/*.hpp src/hw/csim/*.h hls/*/*_tb.cpp)
+# The chapter-5 architectures' synthesizable sources too (src/fpga/arch: the aggregated element, the
+# stages, the tops); their host code (drivers, block design tables) is C++17 like the rest.
+files=(src/kernels/*/*_hw.hpp src/kernels/*/*_top.hpp src/kernels/*/*_top.cpp src/hw/*.hpp src/hw/csim/*.h hls/*/*_tb.cpp
+       src/fpga/arch/arch_element.hpp src/fpga/arch/arch_stages.hpp src/fpga/arch/arch_*_top.hpp
+       src/fpga/arch/arch_*_top.cpp)
 flags=(-std=c++14 -fsyntax-only -x c++ -Werror=c++17-extensions -Werror=c++1z-extensions -Wno-unknown-pragmas
        -Wno-pragma-once-outside-header -Isrc -Iinclude -Isrc/hw/csim -DHF_CSIM_OURS=1)
 failed=0

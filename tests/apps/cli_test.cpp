@@ -285,7 +285,7 @@ TEST_F(Cli, FpgaVerifiesTheArchitecturesOnRealFrames) {
   ASSERT_EQ(r.status, 0) << r.output;
   std::ifstream in(path("v.json"));
   const nlohmann::json j = nlohmann::json::parse(in);
-  ASSERT_EQ(j["architectures"].size(), 4u);
+  ASSERT_EQ(j["architectures"].size(), 5u);  // the thesis's three and the hybrid with 2 and 4 ports
   for (const auto& a : j["architectures"]) {
     EXPECT_EQ(a["verify"]["frames"], 1) << a["arch"];
     // Table 5.1 at 640x480: 4 depth maps (76800 + 76800 + 19200 + 4800) and 3 x 2 point maps of 3 floats.

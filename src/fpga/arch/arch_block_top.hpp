@@ -17,7 +17,7 @@ constexpr int kBlockMaxRows = 480, kBlockMaxCols = 640;  ///< the per-kernel des
 constexpr int kBlockMaxWords8 = kBlockMaxCols / 8;       ///< 128-bit words of 8 uint16 per row
 constexpr int kBlockMaxWords4 = kBlockMaxCols / 4;       ///< 128-bit words of 4 floats per row
 
-// ---- the kernels (ports and scalars as their m_axi tops in src/hw/top/<kernel>_top.hpp) ----------
+// ---- the kernels (ports and scalars as their m_axi tops in src/kernels/<kernel>/<kernel>_top.hpp) ----------
 
 /// 128-bit words of 8 uint16 in, 128-bit words of 4 floats out (mm2m_sample_hw.hpp).
 void mm2m_sample_ip(hls::stream<ap_uint<128> >& in, hls::stream<ap_uint<128> >& out, int in_rows, int in_words,

@@ -13,11 +13,11 @@
 #include "kernels/mm2m_sample/mm2m_sample_hw.hpp"
 #include "kernels/half_sample/half_sample_hw.hpp"
 // The five per-kernel synthesis tops, in one place.
-#include "hw/top/bilateral_filter_top.hpp"
-#include "hw/top/depth2vertex_top.hpp"
-#include "hw/top/half_sample_top.hpp"
-#include "hw/top/mm2m_sample_top.hpp"
-#include "hw/top/vertex2normal_top.hpp"
+#include "kernels/bilateral_filter/bilateral_filter_top.hpp"
+#include "kernels/depth2vertex/depth2vertex_top.hpp"
+#include "kernels/half_sample/half_sample_top.hpp"
+#include "kernels/mm2m_sample/mm2m_sample_top.hpp"
+#include "kernels/vertex2normal/vertex2normal_top.hpp"
 
 namespace hf::fpga::detail {
 

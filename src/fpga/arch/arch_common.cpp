@@ -135,13 +135,16 @@ void run_per_kernel_hw(SevenOutputs& out, const Image<uint16_t>& raw, const Prep
   detail::check_params(raw, p, false);
   detail::clear_outputs(out);
   // As src/pipeline/pipeline.cpp runs them: level-0 depth2vertex from the bilateral output,
-  // half_sample of level l from level l - 1's depth, K.level(l).
-  hw::mm2m_sample(out.mm2m, raw, p.mm2m);
-  hw::bilateral_filter(out.filtered, out.mm2m, p.bilateral);
-  for (int l = 1; l < p.levels; ++l) hw::half_sample(out.half[l - 1], detail::depth_of(out, l - 1), p.half_sample);
+  // half_sample of level l from level l - 1's depth, K.level(l). A context of its own: no state
+  // shared with any other caller.
+  hw::HwContext ctx;
+  hw::mm2m_sample(ctx, out.mm2m, raw, p.mm2m);
+  hw::bilateral_filter(ctx, out.filtered, out.mm2m, p.bilateral);
+  for (int l = 1; l < p.levels; ++l)
+    hw::half_sample(ctx, out.half[l - 1], detail::depth_of(out, l - 1), p.half_sample);
   for (int l = 0; l < p.levels; ++l) {
-    hw::depth2vertex(out.vertex[l], detail::depth_of(out, l), p.K.level(l));
-    hw::vertex2normal(out.normal[l], out.vertex[l]);
+    hw::depth2vertex(ctx, out.vertex[l], detail::depth_of(out, l), p.K.level(l));
+    hw::vertex2normal(ctx, out.normal[l], out.vertex[l]);
   }
 }
 
