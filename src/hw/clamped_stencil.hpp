@@ -18,6 +18,53 @@
 namespace hf {
 namespace hw {
 
+/// One pixel p into column x (< cols) of row y: the line buffer takes it (row 0 fills every
+/// line-buffer row, so rows above the image repeat row 0) and the window shifts in the column
+/// above it (column 0 fills every window column, so columns left of the image repeat column 0).
+template <int N, int MAX_COLS, class PixT>
+void clamped_window_push(LineBuffer<PixT, N - 1, MAX_COLS>& lines, Window<PixT, N, N>& win, const PixT& p, int x,
+                         int y) {
+  // clang-format off
+#pragma HLS INLINE
+  // clang-format on
+  PixT column[N];
+  PixT above[N - 1];
+  lines.get_column(above, x);
+stencil_column:
+  for (int k = 0; k < N - 1; ++k) {
+    // clang-format off
+#pragma HLS LOOP_TRIPCOUNT min=N-1 max=N-1
+#pragma HLS UNROLL
+    // clang-format on
+    column[k] = y == 0 ? p : above[k];
+  }
+  column[N - 1] = p;
+  if (y == 0) {
+    lines.fill_column(p, x);
+  } else {
+    lines.shift_pixels_up(x);
+    lines.insert_bottom(p, x);
+  }
+  if (x == 0) {
+    win.fill(column);
+  } else {
+    win.shift_pixels_left();
+    win.insert_right_col(column);
+  }
+}
+
+/// Right of the image the last column comes in again.
+template <int N, class PixT>
+void clamped_window_repeat_right(Window<PixT, N, N>& win) {
+  // clang-format off
+#pragma HLS INLINE
+  // clang-format on
+  PixT column[N];
+  win.get_right_col(column);
+  win.shift_pixels_left();
+  win.insert_right_col(column);
+}
+
 /// `convert` maps a stream element to the window's pixel type (e.g. float -> depth_t) as it
 /// enters; `process` maps a full window to the output element. Both are inlined into the
 /// pipelined loop. rows, cols >= 1.
@@ -39,38 +86,12 @@ stencil_rows:
 #pragma HLS LOOP_TRIPCOUNT min=1+R max=MAX_COLS+R
 #pragma HLS PIPELINE II=1
       // clang-format on
-      PixT column[N];
       if (x < cols) {
         // Below the image the bottom line-buffer row (the last image row) comes in again.
         const PixT p = y < rows ? PixT(convert(in.read())) : lines.getval(N - 2, x);
-        PixT above[N - 1];
-        lines.get_column(above, x);
-      stencil_column:
-        for (int k = 0; k < N - 1; ++k) {
-          // clang-format off
-#pragma HLS LOOP_TRIPCOUNT min=N-1 max=N-1
-#pragma HLS UNROLL
-          // clang-format on
-          column[k] = y == 0 ? p : above[k];
-        }
-        column[N - 1] = p;
-        if (y == 0) {
-          lines.fill_column(p, x);
-        } else {
-          lines.shift_pixels_up(x);
-          lines.insert_bottom(p, x);
-        }
-        if (x == 0) {
-          win.fill(column);
-        } else {
-          win.shift_pixels_left();
-          win.insert_right_col(column);
-        }
+        clamped_window_push<N>(lines, win, p, x, y);
       } else {
-        // Right of the image the last column comes in again.
-        win.get_right_col(column);
-        win.shift_pixels_left();
-        win.insert_right_col(column);
+        clamped_window_repeat_right(win);
       }
       if (y >= R && x >= R) out.write(process(win));
     }

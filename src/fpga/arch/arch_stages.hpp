@@ -27,6 +27,7 @@
 
 #include "fpga/arch/arch_element.hpp"
 #include "hw/clamped_stencil.hpp"
+#include "kernels/depth2vertex/depth2vertex_hw.hpp"
 #include "hw/hw_types.hpp"
 #include "hw/line_buffer.hpp"
 #include "hw/window.hpp"
@@ -214,25 +215,6 @@ inline float arch_half_sample_pe(const hw::Window<float, D, D>& w, const hw::hs_
   return hw::half_sample_divide(sum, count).to_float();
 }
 
-/// The bilateral spatial weights and range weight, set up once per call as bilateral_filter_hw
-/// sets them up (gs(i) by the HLS exp core, 1 / (2 e_delta^2) in bf_inv_t, the fitted pwl).
-template <int D>
-inline void arch_bilateral_setup(hw::BilateralWindowPE<D, hw::BilateralPwlRange>& pe, float gaussian_delta,
-                                 float e_delta_m) {
-  const int r = D / 2;
-  const float inv_2gd2 = 1.0f / (2.0f * gaussian_delta * gaussian_delta);
-arch_bf_spatial:
-  for (int i = 0; i < D; ++i) {
-    // clang-format off
-#pragma HLS LOOP_TRIPCOUNT min=D max=D
-#pragma HLS UNROLL
-    // clang-format on
-    pe.gs[i] = hw::bf_calc_t(hls::exp(-static_cast<float>((i - r) * (i - r)) * inv_2gd2));
-  }
-  pe.range.inv_2sr2 = 1.0f / (2.0f * e_delta_m * e_delta_m);
-  pe.range.pwl = hw::bilateral_pwl_params();
-}
-
 /// The shared D x D window over the depth map (line buffer of D - 1 rows of float, borders clamped
 /// as hw/clamped_stencil.hpp does). Level 0: the loop runs R = D / 2 extra rows and columns and
 /// writes {centre depth (mm2m's output, passed through), bilateral} once the window is centred on
@@ -247,7 +229,7 @@ void arch_stage2_window(hls::stream<ArchPixelPair>& in, hls::stream<ArchDepthPai
   const int out_rows = arch_out_rows(level, in_rows, ratio_log2), out_cols = arch_out_cols(level, in_cols, ratio_log2);
   const int extra = bf ? R : 0;
   hw::BilateralWindowPE<D, hw::BilateralPwlRange> bf_pe;
-  arch_bilateral_setup<D>(bf_pe, gaussian_delta, e_delta_m);
+  hw::bilateral_pwl_pe_setup(bf_pe, gaussian_delta, e_delta_m);
   const hw::hs_depth_t hs_e_delta = hs_e_delta_m;
   hw::LineBuffer<float, D - 1, MAX_COLS> lines;
   hw::Window<float, D, D> win;
@@ -263,37 +245,13 @@ s2_rows:
 #pragma HLS LOOP_TRIPCOUNT min=1 max=MAX_COLS+D/2
 #pragma HLS PIPELINE II=1
       // clang-format on
-      float column[D];
       if (x < cols) {
         if (y < rows && (x & 1) == 0) pair = in.read();  // a pair every other pixel
+        // Below the image the bottom line-buffer row comes in again (clamped_stencil.hpp).
         const float p = y < rows ? ((x & 1) == 0 ? pair.a : pair.b) : lines.getval(D - 2, x);
-        float above[D - 1];
-        lines.get_column(above, x);
-      s2_column:
-        for (int k = 0; k < D - 1; ++k) {
-          // clang-format off
-#pragma HLS LOOP_TRIPCOUNT min=D-1 max=D-1
-#pragma HLS UNROLL
-          // clang-format on
-          column[k] = y == 0 ? p : above[k];
-        }
-        column[D - 1] = p;
-        if (y == 0) {
-          lines.fill_column(p, x);
-        } else {
-          lines.shift_pixels_up(x);
-          lines.insert_bottom(p, x);
-        }
-        if (x == 0) {
-          win.fill(column);
-        } else {
-          win.shift_pixels_left();
-          win.insert_right_col(column);
-        }
+        hw::clamped_window_push<D>(lines, win, p, x, y);
       } else {
-        win.get_right_col(column);
-        win.shift_pixels_left();
-        win.insert_right_col(column);
+        hw::clamped_window_repeat_right(win);
       }
       if (bf) {
         if (y >= R && x >= R) {
@@ -319,10 +277,7 @@ template <int MAX_ROWS, int MAX_COLS>
 void arch_stage3_depth2vertex(hls::stream<ArchDepthPair>& in, hls::stream<ArchPointElem>& out, int level, int in_rows,
                               int in_cols, int ratio_log2, float fx, float fy, float cx, float cy) {
   const int rows = arch_out_rows(level, in_rows, ratio_log2), cols = arch_out_cols(level, in_cols, ratio_log2);
-  const hw::kinv_t inv_fx = 1.0f / fx;
-  const hw::kinv_t inv_fy = 1.0f / fy;
-  const hw::coord_t ccx = cx;
-  const hw::coord_t ccy = cy;
+  const hw::Depth2VertexK k = hw::depth2vertex_k(fx, fy, cx, cy);
 s3_rows:
   for (int y = 0; y < rows; ++y) {
     // clang-format off
@@ -335,15 +290,10 @@ s3_rows:
 #pragma HLS PIPELINE II=1
       // clang-format on
       const ArchDepthPair e = in.read();
-      const hw::coord_t d = e.bf;
-      const Vec3<hw::coord_t> v = depth2vertex_pixel<hw::coord_t, hw::ray_t, hw::kinv_t>(
-          d, hw::coord_t(x), hw::coord_t(y), inv_fx, inv_fy, ccx, ccy);
       ArchPointElem o;
       o.mm = e.mm;
       o.bf = e.bf;
-      o.dv.x = v.x.to_float();
-      o.dv.y = v.y.to_float();
-      o.dv.z = v.z.to_float();
+      o.dv = hw::depth2vertex_point(hw::coord_t(e.bf), x, y, k);
       out.write(o);
     }
   }

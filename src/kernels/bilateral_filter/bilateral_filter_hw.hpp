@@ -76,47 +76,41 @@ struct BilateralToDepth {
   depth_t operator()(float d) const { return depth_t(d); }
 };
 
-/// The D x D filter (D = 2 radius + 1) over a rows x cols image. The spatial weights gs(i) and
-/// 1 / (2 e_delta^2) are set up once per call, outside the pixel loop.
-template <int D, bool PWL, int MAX_ROWS, int MAX_COLS>
-void bilateral_filter_hw(hls::stream<float>& in, hls::stream<float>& out, int rows, int cols, float gaussian_delta,
-                         float e_delta_m) {
+/// A processing element's weights, set up once per call outside the pixel loop: the spatial
+/// weights gs(i) by the HLS exp core and 1 / (2 e_delta^2) in bf_inv_t. Shared with the chapter-5
+/// architectures' window (src/fpga/arch).
+template <int D, class Range>
+void bilateral_pe_weights(BilateralWindowPE<D, Range>& pe, float gaussian_delta, float e_delta_m) {
   constexpr int r = D / 2;
-  const bf_inv_t inv_2sr2 = 1.0f / (2.0f * e_delta_m * e_delta_m);
   const float inv_2gd2 = 1.0f / (2.0f * gaussian_delta * gaussian_delta);
-  bf_calc_t gs[D];
 bf_spatial:
   for (int i = 0; i < D; ++i) {
     // clang-format off
 #pragma HLS LOOP_TRIPCOUNT min=D max=D
 #pragma HLS UNROLL
     // clang-format on
-    gs[i] = hls::exp(-static_cast<float>((i - r) * (i - r)) * inv_2gd2);
+    pe.gs[i] = hls::exp(-static_cast<float>((i - r) * (i - r)) * inv_2gd2);
   }
+  pe.range.inv_2sr2 = 1.0f / (2.0f * e_delta_m * e_delta_m);
+}
+/// The thesis's processing element: the weights and the fitted piecewise-linear exp.
+template <int D>
+void bilateral_pwl_pe_setup(BilateralWindowPE<D, BilateralPwlRange>& pe, float gaussian_delta, float e_delta_m) {
+  bilateral_pe_weights(pe, gaussian_delta, e_delta_m);
+  pe.range.pwl = bilateral_pwl_params();
+}
+
+/// The D x D filter (D = 2 radius + 1) over a rows x cols image.
+template <int D, bool PWL, int MAX_ROWS, int MAX_COLS>
+void bilateral_filter_hw(hls::stream<float>& in, hls::stream<float>& out, int rows, int cols, float gaussian_delta,
+                         float e_delta_m) {
   if (PWL) {
     BilateralWindowPE<D, BilateralPwlRange> pe;
-  bf_copy_pwl:
-    for (int i = 0; i < D; ++i) {
-      // clang-format off
-#pragma HLS LOOP_TRIPCOUNT min=D max=D
-#pragma HLS UNROLL
-      // clang-format on
-      pe.gs[i] = gs[i];
-    }
-    pe.range.inv_2sr2 = inv_2sr2;
-    pe.range.pwl = bilateral_pwl_params();
+    bilateral_pwl_pe_setup(pe, gaussian_delta, e_delta_m);
     clamped_stencil<D, MAX_ROWS, MAX_COLS, float, depth_t, float>(in, out, rows, cols, BilateralToDepth(), pe);
   } else {
     BilateralWindowPE<D, BilateralExactRange> pe;
-  bf_copy_exact:
-    for (int i = 0; i < D; ++i) {
-      // clang-format off
-#pragma HLS LOOP_TRIPCOUNT min=D max=D
-#pragma HLS UNROLL
-      // clang-format on
-      pe.gs[i] = gs[i];
-    }
-    pe.range.inv_2sr2 = inv_2sr2;
+    bilateral_pe_weights(pe, gaussian_delta, e_delta_m);
     clamped_stencil<D, MAX_ROWS, MAX_COLS, float, depth_t, float>(in, out, rows, cols, BilateralToDepth(), pe);
   }
 }
