@@ -50,6 +50,8 @@ void write_ply(const std::string& path, const eval::Mesh& mesh) {
   std::vector<uint8_t> buf;
   constexpr size_t kBlock = 1 << 16;
   auto flush = [&] {
+    // An empty mesh leaves buf empty, and fwrite's pointer must not be null even for 0 bytes.
+    if (buf.empty()) return;
     ok = ok && std::fwrite(buf.data(), 1, buf.size(), file.get()) == buf.size();
     buf.clear();
   };

@@ -8,6 +8,8 @@
 
 #include <hls_stream.h>
 
+#include "hlsfusion/types.hpp"
+
 namespace hf::hw {
 
 /// Stream hygiene of one top call: construct before the call, check() after it. With our
@@ -53,10 +55,10 @@ void run_compute_units(int units, const Unit& unit) {
     if (e) std::rethrow_exception(e);
 }
 
-/// Throws std::invalid_argument when a runtime size exceeds the top's compile-time maximum.
+/// Throws InputError when a runtime size exceeds the top's compile-time maximum.
 inline void check_max(const char* kernel, const char* what, int value, int max) {
   if (value > max || value < 0)
-    throw std::invalid_argument(std::string("hw ") + kernel + ": " + what + " " + std::to_string(value) +
+    throw InputError(std::string("hw ") + kernel + ": " + what + " " + std::to_string(value) +
                                 " exceeds the design's maximum " + std::to_string(max));
 }
 

@@ -106,10 +106,10 @@ TEST(BilateralFilterHw, HolesStayHolesAndAZeroNeighbourIsSkipped) {
 TEST(BilateralFilterHw, RejectsRadiiWithoutADesign) {
   Image<float> out;
   const Image<float> in(8, 8, 1.0f);
-  EXPECT_THROW(hw::bilateral_filter(out, in, BilateralParams{3, 4.0f, 0.1f}), std::invalid_argument);
-  EXPECT_THROW(hw::bilateral_filter(out, in, BilateralParams{0, 4.0f, 0.1f}), std::invalid_argument);
-  EXPECT_THROW(hw::bilateral_filter(out, Image<float>(641, 8, 1.0f), BilateralParams{}), std::invalid_argument);
-  EXPECT_THROW(hw::bilateral_filter(out, in, BilateralParams{2, 4.0f, 0.005f}), std::invalid_argument);
+  EXPECT_THROW(hw::bilateral_filter(out, in, BilateralParams{3, 4.0f, 0.1f}), InputError);
+  EXPECT_THROW(hw::bilateral_filter(out, in, BilateralParams{0, 4.0f, 0.1f}), InputError);
+  EXPECT_THROW(hw::bilateral_filter(out, Image<float>(641, 8, 1.0f), BilateralParams{}), InputError);
+  EXPECT_THROW(hw::bilateral_filter(out, in, BilateralParams{2, 4.0f, 0.005f}), InputError);
 }
 
 }  // namespace

@@ -69,9 +69,9 @@ TEST(Depth2VertexHw, FrontoParallelPlaneBackProjectsToItsPixelRays) {
 
 TEST(Depth2VertexHw, RejectsWhatTheDesignCannotDo) {
   Image<Vec3f> out;
-  EXPECT_THROW(hw::depth2vertex(out, Image<float>(8, 481, 1.0f), Intrinsics{100, 100, 4, 4}), std::invalid_argument);
-  EXPECT_THROW(hw::depth2vertex(out, Image<float>(8, 8, 1.0f), Intrinsics{0.5f, 100, 4, 4}), std::invalid_argument);
-  EXPECT_THROW(hw::depth2vertex(out, Image<float>(640, 8, 1.0f), Intrinsics{50, 100, 0, 4}), std::invalid_argument);
+  EXPECT_THROW(hw::depth2vertex(out, Image<float>(8, 481, 1.0f), Intrinsics{100, 100, 4, 4}), InputError);
+  EXPECT_THROW(hw::depth2vertex(out, Image<float>(8, 8, 1.0f), Intrinsics{0.5f, 100, 4, 4}), InputError);
+  EXPECT_THROW(hw::depth2vertex(out, Image<float>(640, 8, 1.0f), Intrinsics{50, 100, 0, 4}), InputError);
 }
 
 }  // namespace

@@ -84,7 +84,7 @@ TEST(HalfSampleHw, OddSizesDropTheLastRowAndColumnAsRef) {
 
 TEST(HalfSampleHw, RejectsImagesBeyondTheDesign) {
   Image<float> out;
-  EXPECT_THROW(hw::half_sample(out, Image<float>(644, 4, 1.0f), HalfSampleParams{}), std::invalid_argument);
+  EXPECT_THROW(hw::half_sample(out, Image<float>(644, 4, 1.0f), HalfSampleParams{}), InputError);
 }
 
 }  // namespace

@@ -115,8 +115,8 @@ TEST(IntegrateHw, PlaneMatchesTheTsdfDefinition) {
 TEST(IntegrateHw, RejectsSizesBeyondTheDesign) {
   Volume ok(8, 1.0f);
   const Image<float> wide(641, 2, 1.0f), tall(2, 481, 1.0f);
-  EXPECT_THROW(hw::integrate(ok, tall, k320(), Pose::Identity(), IntegrateParams{}), std::invalid_argument);
-  EXPECT_THROW(hw::integrate(ok, wide, k320(), Pose::Identity(), IntegrateParams{}), std::invalid_argument);
+  EXPECT_THROW(hw::integrate(ok, tall, k320(), Pose::Identity(), IntegrateParams{}), InputError);
+  EXPECT_THROW(hw::integrate(ok, wide, k320(), Pose::Identity(), IntegrateParams{}), InputError);
 }
 
 }  // namespace

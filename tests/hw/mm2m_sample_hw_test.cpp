@@ -62,9 +62,9 @@ TEST(Mm2mSampleHw, ZeroStaysZeroAndUnitsAreHonoured) {
 
 TEST(Mm2mSampleHw, RejectsWhatTheDesignCannotDo) {
   Image<float> out;
-  EXPECT_THROW(hw::mm2m_sample(out, Image<uint16_t>(16, 8), Mm2mParams{3, 1000.0f}), std::invalid_argument);
-  EXPECT_THROW(hw::mm2m_sample(out, Image<uint16_t>(641, 8), Mm2mParams{2, 1000.0f}), std::invalid_argument);
-  EXPECT_THROW(hw::mm2m_sample(out, Image<uint16_t>(64, 481), Mm2mParams{2, 1000.0f}), std::invalid_argument);
+  EXPECT_THROW(hw::mm2m_sample(out, Image<uint16_t>(16, 8), Mm2mParams{3, 1000.0f}), InputError);
+  EXPECT_THROW(hw::mm2m_sample(out, Image<uint16_t>(641, 8), Mm2mParams{2, 1000.0f}), InputError);
+  EXPECT_THROW(hw::mm2m_sample(out, Image<uint16_t>(64, 481), Mm2mParams{2, 1000.0f}), InputError);
 }
 
 }  // namespace

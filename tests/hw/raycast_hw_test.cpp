@@ -213,8 +213,8 @@ TEST(RaycastHw, EmptyVolumeGivesNoHits) {
 TEST(RaycastHw, RejectsSizesBeyondTheDesign) {
   const Volume vol(16, 1.0f);
   Image<Vec3f> v, n;
-  EXPECT_THROW(hw::raycast(v, n, 641, 10, vol, {240, 240, 320, 5}, Pose::Identity(), {}), std::invalid_argument);
-  EXPECT_THROW(hw::raycast(v, n, 10, 481, vol, {240, 240, 5, 240}, Pose::Identity(), {}), std::invalid_argument);
+  EXPECT_THROW(hw::raycast(v, n, 641, 10, vol, {240, 240, 320, 5}, Pose::Identity(), {}), InputError);
+  EXPECT_THROW(hw::raycast(v, n, 10, 481, vol, {240, 240, 5, 240}, Pose::Identity(), {}), InputError);
 }
 
 /// C-sim time against ref on the thesis's frame (printed; bounded loosely so a slow machine passes).

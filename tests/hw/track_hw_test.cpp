@@ -146,10 +146,10 @@ TEST(TrackHw, RejectsSizesBeyondTheDesign) {
   const Image<Vec3f> big(641, 10, Vec3f{0, 0, 0}), ok(16, 8, Vec3f{0, 0, 0});
   Image<TrackData> out;
   EXPECT_THROW(hw::track(out, big, big, ok, ok, Pose::Identity(), Pose::Identity(), k320(), TrackParams{}),
-               std::invalid_argument);
+               InputError);
   EXPECT_THROW(hw::track_with_window(out, ok, ok, ok, ok, Pose::Identity(), Pose::Identity(), k320(), TrackParams{},
                                      hw::kTrackWideMaxDy + 1),
-               std::invalid_argument);
+               InputError);
 }
 
 // Every driver checks its streams after the top returns (StreamHygiene): a stream left holding

@@ -85,7 +85,7 @@ TEST(Vertex2NormalHw, AHoleInvalidatesItselfAndItsFourNeighbours) {
 
 TEST(Vertex2NormalHw, RejectsImagesBeyondTheDesign) {
   Image<Vec3f> out;
-  EXPECT_THROW(hw::vertex2normal(out, Image<Vec3f>(641, 2)), std::invalid_argument);
+  EXPECT_THROW(hw::vertex2normal(out, Image<Vec3f>(641, 2)), InputError);
 }
 
 }  // namespace

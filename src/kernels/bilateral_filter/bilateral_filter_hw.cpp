@@ -16,11 +16,11 @@ const char* range_exp_name(RangeExp e) { return e == RangeExp::exact ? "exact ex
 
 void bilateral_filter_variant(Image<float>& out, const Image<float>& in, const BilateralParams& p, RangeExp e) {
   if (p.radius != 1 && p.radius != 2)
-    throw std::invalid_argument("hw bilateral_filter: radius " + std::to_string(p.radius) +
+    throw InputError("hw bilateral_filter: radius " + std::to_string(p.radius) +
                                 " has no design (built: 1 for 3x3, 2 for 5x5)");
   // bf_inv_t holds 1 / (2 e_delta^2) below 16384 (hw_types.hpp).
   if (!(p.e_delta_m >= 0.006f) || !(p.gaussian_delta > 0.0f))
-    throw std::invalid_argument("hw bilateral_filter: the design needs e_delta_m >= 0.006 m and gaussian_delta > 0 (got " +
+    throw InputError("hw bilateral_filter: the design needs e_delta_m >= 0.006 m and gaussian_delta > 0 (got " +
                                 std::to_string(p.e_delta_m) + ", " + std::to_string(p.gaussian_delta) + ")");
   check_max("bilateral_filter", "width", in.width, kBilateralMaxCols);
   check_max("bilateral_filter", "height", in.height, kBilateralMaxRows);

@@ -17,7 +17,7 @@ constexpr RangeExp kBilateralDefaultRangeExp = RangeExp::pwl;
 const char* range_exp_name(RangeExp e);
 
 /// hw::bilateral_filter with the given range weight. radius other than 1 or 2 (no design built):
-/// std::invalid_argument.
+/// InputError, as in every schedule.
 void bilateral_filter_variant(Image<float>& out, const Image<float>& in, const BilateralParams& p, RangeExp e);
 
 }  // namespace hf::hw

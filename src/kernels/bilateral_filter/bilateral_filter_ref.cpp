@@ -33,7 +33,7 @@ void bilateral_filter(Image<float>& out, const Image<float>& in, const Bilateral
     case 1: return bilateral_filter_window<3>(out, in, p);
     case 2: return bilateral_filter_window<5>(out, in, p);
     case 3: return bilateral_filter_window<7>(out, in, p);
-    default: throw std::invalid_argument("bilateral_filter: radius must be 1, 2 or 3");
+    default: throw InputError("bilateral_filter: radius must be 1, 2 or 3 (got " + std::to_string(p.radius) + ")");
   }
 }
 

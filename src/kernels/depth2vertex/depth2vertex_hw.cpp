@@ -19,13 +19,13 @@ void depth2vertex(Image<Vec3f>& out, const Image<float>& depth, const Intrinsics
   check_max("depth2vertex", "height", depth.height, kDepth2VertexMaxRows);
   check_image_shape("hw depth2vertex", "depth image", depth);
   if (!(K.fx > 1.0f) || !(K.fy > 1.0f))
-    throw std::invalid_argument("hw depth2vertex: the design needs focal lengths above 1 px (fx " +
+    throw InputError("hw depth2vertex: the design needs focal lengths above 1 px (fx " +
                                 std::to_string(K.fx) + ", fy " + std::to_string(K.fy) + ")");
   // ray_t holds (x - cx) / fx within +-8 (hw_types.hpp).
   const float ray_x = std::max(std::fabs(K.cx), std::fabs(depth.width - 1 - K.cx)) / K.fx;
   const float ray_y = std::max(std::fabs(K.cy), std::fabs(depth.height - 1 - K.cy)) / K.fy;
   if (!(ray_x < 8.0f) || !(ray_y < 8.0f))
-    throw std::invalid_argument("hw depth2vertex: rays beyond +-8 (a field of view over 165 degrees) do not fit the "
+    throw InputError("hw depth2vertex: rays beyond +-8 (a field of view over 165 degrees) do not fit the "
                                 "design's ray_t");
   out.resize(depth.width, depth.height);
   if (out.empty()) return;

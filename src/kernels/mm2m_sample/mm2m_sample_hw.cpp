@@ -16,7 +16,7 @@ namespace {
 int ratio_log2_of(int ratio) {
   for (int l = 0; l <= 3; ++l)
     if (ratio == 1 << l) return l;
-  throw std::invalid_argument("hw mm2m_sample: ratio " + std::to_string(ratio) +
+  throw InputError("hw mm2m_sample: ratio " + std::to_string(ratio) +
                               " is not one the design supports (1, 2, 4 or 8)");
 }
 

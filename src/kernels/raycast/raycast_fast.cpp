@@ -248,10 +248,12 @@ void raycast(Image<Vec3f>& vertex, Image<Vec3f>& normal, int width, int height, 
         const size_t bi = (static_cast<size_t>(bz) * nb + by) * nb + bx;
         if (const int r = distance[bi] - 1; r >= 1) {
           // The cube of bricks [b - r, b + r]^3 is empty: vouch for the ray's stretch inside it.
+          // b - r may be negative: multiply, since a left shift of a negative int is undefined.
+          constexpr int kBrick = 1 << kShift;
           double t_lo = -kInf, t_hi = kInf;
-          ax.narrow((bx - r) << kShift, (bx + r + 1) << kShift, bx - r <= 0, bx + r >= nb - 1, t_lo, t_hi);
-          ay.narrow((by - r) << kShift, (by + r + 1) << kShift, by - r <= 0, by + r >= nb - 1, t_lo, t_hi);
-          az.narrow((bz - r) << kShift, (bz + r + 1) << kShift, bz - r <= 0, bz + r >= nb - 1, t_lo, t_hi);
+          ax.narrow((bx - r) * kBrick, (bx + r + 1) * kBrick, bx - r <= 0, bx + r >= nb - 1, t_lo, t_hi);
+          ay.narrow((by - r) * kBrick, (by + r + 1) * kBrick, by - r <= 0, by + r >= nb - 1, t_lo, t_hi);
+          az.narrow((bz - r) * kBrick, (bz + r + 1) * kBrick, bz - r <= 0, bz + r >= nb - 1, t_lo, t_hi);
           if (t >= t_lo && t_hi > t) return t_hi;  // else within the margin of a face: test this sample
         }
         // Near a surface: this sample alone, by its sub-brick of cells.
