@@ -31,9 +31,25 @@ struct RunOptions {
   std::string hw;  ///< kernels to run in hw on top of `schedule` ("bilateral_filter,track")
   bool quiet = false;
   bool no_renders = false;
+  std::string save_volume;  ///< saved map written at the end (and on interrupt)
+  std::string load_volume;  ///< saved map to continue from
+  long long start_frame = 0;  ///< first dataset frame processed
 };
 void add_run_command(CLI::App& app, RunOptions& o);
 int run_command(const RunOptions& o, const CLI::App& sub);
+
+/// `mesh` and `render`: what a saved map (run --save-volume) shows.
+struct MapOptions {
+  std::string volume, out;
+  std::string view = "camera";  ///< render: "camera" (from the saved pose) or "top" (floor plan)
+  std::string camera;           ///< render: fx,fy,cx,cy (default 525,525,319.5,239.5 at 640x480)
+  int width = 640, height = 480;
+  float mu = 0.1f;              ///< metres, the raycast's step scale
+};
+void add_mesh_command(CLI::App& app, MapOptions& o);
+int mesh_command(const MapOptions& o);
+void add_render_command(CLI::App& app, MapOptions& o);
+int render_command(const MapOptions& o);
 
 struct EvalOptions {
   std::string estimate, groundtruth, json;

@@ -38,6 +38,11 @@ int main(int argc, char** argv) {
   EvalOptions ev;
   CLI::App* eval_cmd = app.add_subcommand("eval", "ATE and RPE of an estimated trajectory against ground truth");
   add_eval_command(*eval_cmd, ev);
+  MapOptions mesh_opts, render_opts;
+  CLI::App* mesh_cmd = app.add_subcommand("mesh", "Marching-cubes mesh (PLY) of a saved map (run --save-volume)");
+  add_mesh_command(*mesh_cmd, mesh_opts);
+  CLI::App* render_cmd = app.add_subcommand("render", "Shaded picture (PNG) of a saved map, from its pose or from above");
+  add_render_command(*render_cmd, render_opts);
   SynthOptions syn;
   CLI::App* synth_cmd = app.add_subcommand("synth", "Write the synthetic sequence as a TUM RGB-D folder");
   add_synth_command(*synth_cmd, syn);
@@ -67,6 +72,8 @@ int main(int argc, char** argv) {
   try {
     if (*run_cmd) return run_command(run, *run_cmd);
     if (*eval_cmd) return eval_command(ev);
+    if (*mesh_cmd) return mesh_command(mesh_opts);
+    if (*render_cmd) return render_command(render_opts);
     if (*synth_cmd) return synth_command(syn);
     if (*table_cmd) return table_command(tab);
     if (*bench_cmd) return bench_command(bench);

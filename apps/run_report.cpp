@@ -4,6 +4,7 @@
 #include <fstream>
 
 #include "cli_common.hpp"
+#include "io/atomic_file.hpp"
 #include "io/outputs.hpp"
 #include "io/png.hpp"
 #include "io/synthetic/synthetic.hpp"
@@ -11,8 +12,9 @@
 
 namespace hf::cli {
 
-void RunStats::add(const FrameResult& r, double timestamp_s) {
+void RunStats::add(const FrameResult& r, double timestamp_s, size_t index) {
   ++frames;
+  if (r.track.ran && !r.track.ok) lost.push_back(index);
   tracked += r.track.ok ? 1 : 0;
   integrated += r.integrate.ran ? 1 : 0;
   pipeline_ms += r.total_ms;
@@ -28,6 +30,11 @@ RunReport make_report(const Pipeline& p, const RunStats& s, const io::DatasetInf
   j["frames"] = s.frames;
   j["tracked_frames"] = s.tracked;
   j["integrated_frames"] = s.integrated;
+  j["lost_frames"] = s.lost.size() + s.skipped.size();
+  j["lost_frame_indices"] = s.lost;
+  j["skipped_frames"] = s.skipped.size();
+  j["skipped_frame_indices"] = s.skipped;
+  j["interrupted"] = false;
   j["fps"] = s.fps();
   j["mean_frame_ms"] = s.frames ? s.pipeline_ms / s.frames : 0.0;
   nlohmann::json kms = nlohmann::json::object(), sched = nlohmann::json::object();
@@ -81,53 +88,65 @@ RunReport make_report(const Pipeline& p, const RunStats& s, const io::DatasetInf
   return r;
 }
 
+BirdseyeView birdseye_view(float volume_size_m, double min_camera_y, int size_px) {
+  const float vs = volume_size_m;
+  const float cut_y = static_cast<float>(min_camera_y) - 0.1f;
+  const float distance = 4.0f * vs;
+  BirdseyeView v;
+  v.pose = Pose::Identity();
+  // camera x = world x, camera y = world -z, camera z = world +y
+  v.pose.block<3, 1>(0, 0) = Eigen::Vector3f(1, 0, 0);
+  v.pose.block<3, 1>(0, 1) = Eigen::Vector3f(0, 0, -1);
+  v.pose.block<3, 1>(0, 2) = Eigen::Vector3f(0, 1, 0);
+  v.pose.block<3, 1>(0, 3) = Eigen::Vector3f(0.5f * vs, cut_y - distance, 0.5f * vs);
+  const float f = 0.5f * size_px * (distance + 1.5f) / (0.5f * vs);
+  v.K = Intrinsics{f, f, 0.5f * (size_px - 1), 0.5f * (size_px - 1)};
+  v.near_m = distance;
+  v.far_m = distance + vs;
+  return v;
+}
+
 namespace {
 
-/// A camera high above the volume looking straight down (+y is down in the camera convention
-/// the datasets use), whose near plane cuts the model at the highest camera position so the
-/// ceiling does not hide the room: a floor-plan section.
+/// The floor plan of a run: cut below its highest camera position (smallest y, +y is down).
 void render_birdseye(const Pipeline& p, const Trajectory& traj, Image<Vec3f>& vertex, Image<Vec3f>& normal,
                      Eigen::Vector3f& eye, int size_px) {
   const float vs = p.config().volume_size_m;
   double min_y = vs;
   for (const auto& tp : traj) min_y = std::min(min_y, tp.pose(1, 3));
-  const float cut_y = static_cast<float>(min_y) - 0.1f;
-  const float distance = 4.0f * vs;
-  Pose cam = Pose::Identity();
-  // camera x = world x, camera y = world -z, camera z = world +y
-  cam.block<3, 1>(0, 0) = Eigen::Vector3f(1, 0, 0);
-  cam.block<3, 1>(0, 1) = Eigen::Vector3f(0, 0, -1);
-  cam.block<3, 1>(0, 2) = Eigen::Vector3f(0, 1, 0);
-  eye = Eigen::Vector3f(0.5f * vs, cut_y - distance, 0.5f * vs);
-  cam.block<3, 1>(0, 3) = eye;
-  const float f = 0.5f * size_px * (distance + 1.5f) / (0.5f * vs);
-  const Intrinsics K{f, f, 0.5f * (size_px - 1), 0.5f * (size_px - 1)};
-  p.render_model(vertex, normal, cam, K, size_px, size_px, distance, distance + vs);
+  const BirdseyeView v = birdseye_view(vs, min_y, size_px);
+  eye = v.pose.topRightCorner<3, 1>();
+  p.render_model(vertex, normal, v.pose, v.K, size_px, size_px, v.near_m, v.far_m);
 }
 
 }  // namespace
 
 void write_run_outputs(const std::string& dir, const RunReport& r, const Pipeline& p, const RunStats& s,
                        const io::DatasetInfo& info, bool no_renders) {
-  io::write_tum_trajectory(dir + "/trajectory.tum", s.trajectory);
+  auto png = [&](const std::string& name, const Image<io::Rgb8>& img) {
+    io::write_atomically(dir + "/" + name, [&](const std::string& tmp) { io::write_png_rgb8(tmp, img); });
+  };
   // The dataset's ground truth beside the estimate, on the same clock, for `hlsfusion eval`.
-  if (!info.ground_truth.empty()) io::write_tum_trajectory(dir + "/groundtruth.tum", info.ground_truth);
-  write_json(dir + "/summary.json", r.summary);
-  if (no_renders) return;
-  io::write_ply(dir + "/mesh.ply", r.mesh);
+  if (!info.ground_truth.empty())
+    io::write_atomically(dir + "/groundtruth.tum",
+                         [&](const std::string& tmp) { io::write_tum_trajectory(tmp, info.ground_truth); });
+  if (!no_renders) {
+    io::write_atomically(dir + "/mesh.ply", [&](const std::string& tmp) { io::write_ply(tmp, r.mesh); });
 
-  const Config& c = p.config();
-  Image<Vec3f> vertex, normal;
-  p.render_model(vertex, normal, p.pose(), c.camera, c.input_width, c.input_height,
-                 c.near_plane_m, c.far_plane_m);
-  const Eigen::Vector3f eye = p.pose().topRightCorner<3, 1>();
-  io::write_png_rgb8(dir + "/render_final.png", io::shade(vertex, normal, eye));
+    const Config& c = p.config();
+    Image<Vec3f> vertex, normal;
+    p.render_model(vertex, normal, p.pose(), c.camera, c.input_width, c.input_height, c.near_plane_m, c.far_plane_m);
+    const Eigen::Vector3f eye = p.pose().topRightCorner<3, 1>();
+    png("render_final.png", io::shade(vertex, normal, eye));
 
-  Eigen::Vector3f top_eye;
-  render_birdseye(p, s.trajectory, vertex, normal, top_eye, 800);
-  io::write_png_rgb8(dir + "/render_birdseye.png", io::shade(vertex, normal, top_eye));
+    Eigen::Vector3f top_eye;
+    render_birdseye(p, s.trajectory, vertex, normal, top_eye, 800);
+    png("render_birdseye.png", io::shade(vertex, normal, top_eye));
 
-  io::write_png_rgb8(dir + "/trajectory_top.png", io::plot_trajectories_top(s.trajectory, r.gt_in_volume));
+    png("trajectory_top.png", io::plot_trajectories_top(s.trajectory, r.gt_in_volume));
+  }
+  // Last: a summary.json under its final name means every other output is complete.
+  io::write_atomically(dir + "/summary.json", [&](const std::string& tmp) { write_json(tmp, r.summary); });
 }
 
 void print_run_summary(FILE* f, const std::string& dir, const RunReport& r) {

@@ -29,7 +29,9 @@ struct FrameResult {
 
 class Pipeline {
  public:
-  /// Validates the config (throws InputError) and allocates every buffer once.
+  /// Validates the config, asks every kernel's schedule whether it supports it
+  /// (hlsfusion/schedule_support.hpp; throws InputError naming the parameter) and allocates every
+  /// buffer once.
   explicit Pipeline(const Config& config, const ScheduleTable& schedules = ScheduleTable());
 
   /// Processes one frame; the frame's size must be config.input_width x input_height.
@@ -40,12 +42,21 @@ class Pipeline {
   const Pose& initial_pose() const { return initial_pose_; }
   /// Sets the starting pose (before the first frame): e.g. the `auto` placement.
   void set_initial_pose(const Pose& p);
+  /// Continues mapping from a saved map (before the first frame): the volume, which must have the
+  /// config's resolution and size (InputError otherwise), and the camera pose it was left at. The
+  /// model is raycast from that pose at once, so the first frame is tracked against it, and the
+  /// first four frames are not integrated blindly as they are in an empty volume.
+  void load_map(Volume volume, const Pose& pose);
+  /// Whether the camera centre lies inside the volume (a camera outside it integrates nothing
+  /// until it enters).
+  bool camera_in_volume() const;
   const Volume& volume() const { return volume_; }
   const Config& config() const { return config_; }
   const ScheduleTable& schedules() const { return schedules_; }
 
   /// Raycasts the model from an arbitrary pose into caller buffers (world-frame vertex/normal),
-  /// between depths near_m and far_m along the optical axis.
+  /// between depths near_m and far_m along the optical axis. Pictures are not part of the SLAM
+  /// loop: a hw raycast is replaced by fast here, so their size is not bound by a design's maxima.
   void render_model(Image<Vec3f>& vertex, Image<Vec3f>& normal, const Pose& pose, const Intrinsics& K,
                     int width, int height, float near_m, float far_m) const;
   /// The latest filtered depth at compute size (metres).
@@ -72,6 +83,7 @@ class Pipeline {
   Pose pose_, initial_pose_, raycast_pose_;
   Volume volume_;
   int frame_ = 0;
+  bool map_loaded_ = false;    ///< load_map() gave the volume: no bootstrap integration
   bool have_raycast_ = false;  ///< ref maps hold a raycast of the current volume from raycast_pose_
 
   Image<float> raw_depth_;                 ///< mm2m output, feeds integrate

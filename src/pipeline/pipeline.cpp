@@ -6,6 +6,8 @@
 #include <chrono>
 #include <cmath>
 
+#include "hlsfusion/schedule_support.hpp"
+
 namespace hf {
 
 namespace {
@@ -36,6 +38,7 @@ Pose Pipeline::pose_from_fractions(const Eigen::Vector3f& fractions, float volum
 Pipeline::Pipeline(const Config& config, const ScheduleTable& schedules)
     : config_(config), schedules_(schedules) {
   config_.validate();
+  check_schedules_support(schedules_, config_);
   K_ = config_.camera.scaled(static_cast<float>(config_.compute_ratio));
   pose_ = initial_pose_ = raycast_pose_ = pose_from_fractions(config_.init_pose, config_.volume_size_m);
   volume_ = Volume(config_.volume_resolution, config_.volume_size_m);
@@ -56,6 +59,26 @@ void Pipeline::set_initial_pose(const Pose& p) {
   pose_ = initial_pose_ = raycast_pose_ = p;
 }
 
+void Pipeline::load_map(Volume volume, const Pose& pose) {
+  if (frame_ != 0) throw std::logic_error("load_map must be called before the first frame");
+  if (volume.resolution != config_.volume_resolution || volume.size_m != config_.volume_size_m)
+    throw InputError("saved map is " + std::to_string(volume.resolution) + "^3 over " + std::to_string(volume.size_m) +
+                     " m, the pipeline was configured for " + std::to_string(config_.volume_resolution) + "^3 over " +
+                     std::to_string(config_.volume_size_m) + " m");
+  if (!pose.allFinite()) throw InputError("saved map: the camera pose is not finite");
+  volume_ = std::move(volume);
+  volume_.invalidate_occupancy();
+  pose_ = initial_pose_ = pose;
+  map_loaded_ = true;
+  FrameResult unused;
+  raycast(unused);
+}
+
+bool Pipeline::camera_in_volume() const {
+  const Eigen::Vector3f c = pose_.topRightCorner<3, 1>();
+  return (c.array() >= 0.0f).all() && (c.array() <= config_.volume_size_m).all();
+}
+
 FrameResult Pipeline::process(const DepthFrame& frame) {
   if (frame.depth.width != config_.input_width || frame.depth.height != config_.input_height)
     throw InputError("frame " + std::to_string(frame_) + " is " + std::to_string(frame.depth.width) + "x" +
@@ -67,12 +90,12 @@ FrameResult Pipeline::process(const DepthFrame& frame) {
   preprocess(frame, r);
   const bool tracked = track(r);
   // SLAMBench integrates the first four frames whatever tracking says, to bootstrap the model.
-  if ((tracked && frame_ % config_.integration_rate == 0) || frame_ <= 3) integrate(r);
+  if ((tracked && frame_ % config_.integration_rate == 0) || (frame_ <= 3 && !map_loaded_)) integrate(r);
   // SLAMBench raycasts every frame from frame 3 on; a raycast from the same pose into the same
   // volume would give the same maps bit for bit, so it is skipped (it halves raycast time at
   // tracking rate 2, where every other frame neither tracks nor integrates).
   const bool model_changed = r.integrate.ran || !pose_.isApprox(raycast_pose_, 0.0f) || !have_raycast_;
-  if (frame_ > 2 && model_changed) raycast(r);
+  if ((frame_ > 2 || map_loaded_) && model_changed) raycast(r);
   r.pose = pose_;
   r.total_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   ++frame_;
@@ -145,6 +168,12 @@ bool Pipeline::track(FrameResult& r) {
   r.track.ok = check_pose(pose_, old_pose, sums, w, h,
                           CheckPoseParams{config_.max_residual_rms_m, config_.track_threshold},
                           schedules_[Kernel::check_pose]);
+  // Garbage depth (random values, a flat wall at the far limit) can drive the solve to a
+  // non-finite pose whose sums still pass; such a pose is never kept.
+  if (!pose_.allFinite()) {
+    pose_ = old_pose;
+    r.track.ok = false;
+  }
   if (sums.inliers() > 0) r.residual_rms_m = std::sqrt(sums.error_sq() / sums.inliers());
   r.inlier_fraction = sums.inliers() / (static_cast<double>(w) * h);
   return r.track.ok;
@@ -168,8 +197,8 @@ void Pipeline::raycast(FrameResult& r) {
 
 void Pipeline::render_model(Image<Vec3f>& vertex, Image<Vec3f>& normal, const Pose& pose, const Intrinsics& K,
                             int width, int height, float near_m, float far_m) const {
-  hf::raycast(vertex, normal, width, height, volume_, K, pose, RaycastParams{config_.mu_m, near_m, far_m},
-              schedules_[Kernel::raycast]);
+  const Schedule s = schedules_[Kernel::raycast] == Schedule::hw ? Schedule::fast : schedules_[Kernel::raycast];
+  hf::raycast(vertex, normal, width, height, volume_, K, pose, RaycastParams{config_.mu_m, near_m, far_m}, s);
 }
 
 }  // namespace hf
