@@ -32,6 +32,25 @@ endif()
 
 option(HF_BUILD_TESTS "Build the test suite" ON)
 
+# --- sanitizers and fuzzing (issue 12; docs/reliability.md) --------------------------------
+# HF_SANITIZE: AddressSanitizer + UndefinedBehaviorSanitizer on everything (scripts/sanitize.sh
+# builds the unit/e2e tests so in build-asan/). HF_FUZZ: clang only, every library instrumented
+# for libFuzzer plus ASan/UBSan, and the fuzz/ targets (scripts/fuzz.sh, in build-fuzz/).
+option(HF_SANITIZE "Build with -fsanitize=address,undefined" OFF)
+option(HF_FUZZ "Build the libFuzzer targets of fuzz/ (needs clang)" OFF)
+if(HF_FUZZ AND NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  message(STATUS "hlsfusion: HF_FUZZ needs clang (libFuzzer); ${CMAKE_CXX_COMPILER_ID} found, fuzz targets skipped")
+  set(HF_FUZZ OFF)
+endif()
+if(HF_SANITIZE OR HF_FUZZ)
+  set(HF_SANITIZER_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  add_compile_options(${HF_SANITIZER_FLAGS})
+  add_link_options(${HF_SANITIZER_FLAGS})
+endif()
+if(HF_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
+
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(PNG REQUIRED)
 find_package(OpenMP REQUIRED)
@@ -101,6 +120,10 @@ add_executable(hlsfusion ${HF_APP_SRC})
 target_link_libraries(hlsfusion PRIVATE hf_pipeline hf_fpga hf_io hf_eval OpenMP::OpenMP_CXX)
 if(CLI11_FOUND)
   target_link_libraries(hlsfusion PRIVATE CLI11::CLI11)
+endif()
+
+if(HF_FUZZ)
+  add_subdirectory(fuzz)
 endif()
 
 # developer tools (fit_bilateral_exp)

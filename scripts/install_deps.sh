@@ -2,7 +2,8 @@
 # Installs the Debian packages hlsfusion builds with, only those that are missing.
 set -euo pipefail
 packages=(build-essential cmake libeigen3-dev libpng-dev libcli11-dev nlohmann-json3-dev
-          libgtest-dev libbenchmark-dev libomp-dev libsystemc-dev)
+          libgtest-dev libbenchmark-dev libomp-dev libsystemc-dev
+          clang libclang-rt-dev)  # clang: the libFuzzer targets (scripts/fuzz.sh)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

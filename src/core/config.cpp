@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
@@ -87,23 +88,36 @@ void from_json(const nlohmann::json& j, Config& c) {
   for (auto it = j.begin(); it != j.end(); ++it) {
     const std::string& k = it.key();
     const auto& v = it.value();
+    // Every number must fit its field before the cast: converting an out-of-range double to
+    // float or int is undefined behaviour (found by fuzz/config_json_fuzz.cpp).
+    auto to_float = [&](const nlohmann::json& e) {
+      if (!e.is_number()) throw InputError("config key '" + k + "' must hold numbers");
+      const double d = e.get<double>();
+      if (!(std::fabs(d) <= std::numeric_limits<float>::max()))
+        throw InputError("config key '" + k + "' is out of range (" + std::to_string(d) + ")");
+      return static_cast<float>(d);
+    };
+    auto to_int = [&](const nlohmann::json& e) {
+      if (!e.is_number()) throw InputError("config key '" + k + "' must hold numbers");
+      const double d = e.get<double>();
+      if (d != std::floor(d)) throw InputError("config key '" + k + "' must be an integer");
+      if (!(d >= std::numeric_limits<int>::min() && d <= std::numeric_limits<int>::max()))
+        throw InputError("config key '" + k + "' is out of range (" + std::to_string(d) + ")");
+      return static_cast<int>(d);
+    };
     auto num_array = [&](size_t n) {
       if (!v.is_array() || v.size() != n) throw InputError("config key '" + k + "' must be an array of " + std::to_string(n) + " numbers");
       std::vector<float> out;
-      for (const auto& e : v) {
-        if (!e.is_number()) throw InputError("config key '" + k + "' must hold numbers");
-        out.push_back(e.get<float>());
-      }
+      for (const auto& e : v) out.push_back(to_float(e));
       return out;
     };
     auto num = [&]() {
       if (!v.is_number()) throw InputError("config key '" + k + "' must be a number");
-      return v.get<double>();
+      return to_float(v);
     };
     auto integer = [&]() {
-      double d = num();
-      if (d != std::floor(d)) throw InputError("config key '" + k + "' must be an integer");
-      return static_cast<int>(d);
+      if (!v.is_number()) throw InputError("config key '" + k + "' must be a number");
+      return to_int(v);
     };
     if (k == "input_width") c.input_width = integer();
     else if (k == "input_height") c.input_height = integer();
@@ -125,8 +139,8 @@ void from_json(const nlohmann::json& j, Config& c) {
     else if (k == "bilateral_gaussian_delta") c.bilateral_gaussian_delta = static_cast<float>(num());
     else if (k == "bilateral_e_delta_m") c.bilateral_e_delta_m = static_cast<float>(num());
     else if (k == "pyramid_iterations") {
-      auto a = num_array(3);
-      for (int i = 0; i < 3; ++i) c.pyramid_iterations[i] = static_cast<int>(a[i]);
+      if (!v.is_array() || v.size() != 3) throw InputError("config key '" + k + "' must be an array of 3 numbers");
+      for (int i = 0; i < 3; ++i) c.pyramid_iterations[i] = to_int(v[i]);
     }
     else if (k == "icp_threshold") c.icp_threshold = static_cast<float>(num());
     else if (k == "dist_threshold_m") c.dist_threshold_m = static_cast<float>(num());
