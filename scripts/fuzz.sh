@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
-# Builds the libFuzzer targets (fuzz/, clang only) in build-fuzz/ and runs each of them from its
+# Builds the libFuzzer targets (fuzz/, clang only) in build-asan/ and runs each of them from its
 # seed corpus: `scripts/fuzz.sh 20` runs every target 20 s (what CI does), `scripts/fuzz.sh
 # --runs 1000000` runs each for a million inputs (the figures in docs/reliability.md). Any
 # crash, hang (-timeout), leak or ASan/UBSan report fails the script and leaves the input in
-# build-fuzz/findings/. Without clang it says so and succeeds: the targets are optional.
+# build-asan/fuzz-findings/. Without clang it says so and succeeds: the targets are optional.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 limit=(-max_total_time="${1:-20}")
@@ -14,32 +14,34 @@ if ! command -v clang++ > /dev/null; then
   echo "fuzz: SKIPPED (clang++ not found; scripts/install_deps.sh installs it)"
   exit 0
 fi
-cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_COMPILER=clang++ -DHF_FUZZ=ON -DHF_BUILD_TESTS=OFF \
-  -DCMAKE_CXX_FLAGS_DEBUG="-O1 -g" > build-fuzz.log 2>&1 || { tail -30 build-fuzz.log; exit 1; }
-cmake --build build-fuzz -j"$(nproc)" --target fuzzers >> build-fuzz.log 2>&1 || { tail -50 build-fuzz.log; exit 1; }
+# The sanitizer build folder of scripts/sanitize.sh (same configuration), so CI compiles the
+# libraries once for both.
+cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_CXX_FLAGS_DEBUG="-O1 -g" \
+  -DHF_SANITIZE=ON -DHF_FUZZ=ON >> build-asan.log 2>&1 || { tail -30 build-asan.log; exit 1; }
+cmake --build build-asan -j"$(nproc)" --target fuzzers >> build-asan.log 2>&1 || { tail -50 build-asan.log; exit 1; }
 
-seeds=build-fuzz/seeds
-rm -rf "$seeds" build-fuzz/corpus
-build-fuzz/bin/fuzz_make_seeds "$seeds" ../shared/data/icl_nuim_lr2.gt.freiburg > /dev/null
-mkdir -p build-fuzz/findings
+seeds=build-asan/fuzz-seeds
+rm -rf "$seeds" build-asan/fuzz-corpus
+build-asan/bin/fuzz_make_seeds "$seeds" ../shared/data/icl_nuim_lr2.gt.freiburg > /dev/null
+mkdir -p build-asan/fuzz-findings
 export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:${ASAN_OPTIONS:-}"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1:${UBSAN_OPTIONS:-}"
 status=0
-for bin in build-fuzz/bin/fuzz_*; do
+for bin in build-asan/bin/fuzz_*; do
   name="${bin##*/fuzz_}"
   [ "$name" = make_seeds ] && continue
   if [ -n "$only" ] && [[ " $only " != *" $name "* ]]; then continue; fi
-  corpus="build-fuzz/corpus/$name"
+  corpus="build-asan/fuzz-corpus/$name"
   mkdir -p "$corpus"
   cp "$seeds/$name"/* "$corpus/"
-  log="build-fuzz/$name.log"
+  log="build-asan/fuzz-$name.log"
   start=$(date +%s)
   if "$bin" "${limit[@]}" -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \
-       -artifact_prefix="build-fuzz/findings/$name-" "$corpus" > "$log" 2>&1; then
+       -artifact_prefix="build-asan/fuzz-findings/$name-" "$corpus" > "$log" 2>&1; then
     runs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | grep -o '[0-9]*$' || echo '?')
     echo "fuzz: $name ok, $runs executions in $(( $(date +%s) - start )) s"
   else
-    echo "fuzz: $name FAILED (log $log, input in build-fuzz/findings/)"
+    echo "fuzz: $name FAILED (log $log, input in build-asan/fuzz-findings/)"
     tail -40 "$log"
     status=1
   fi

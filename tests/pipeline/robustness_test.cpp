@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 #include <omp.h>
 
+#include <nlohmann/json.hpp>
 #include <random>
 
 #include "hlsfusion/pipeline.hpp"
@@ -109,6 +110,23 @@ TEST(Robustness, AnUnsupportedBilateralRadiusIsAnInputErrorInEverySchedule) {
   for (Schedule s : {Schedule::ref, Schedule::fast, Schedule::hw})
     EXPECT_THROW(bilateral_filter(out, in, BilateralParams{4, 4.0f, 0.1f}, s), InputError) << schedule_name(s);
   EXPECT_THROW(bilateral_filter(out, in, BilateralParams{3, 4.0f, 0.1f}, Schedule::hw), InputError);
+}
+
+// Numbers a config file holds must fit their fields (the JSON config fuzz target found a
+// radius of 1e14 cast to int, undefined behaviour, before this check).
+TEST(Robustness, ConfigNumbersOutOfRangeAreNamed) {
+  for (const char* text : {R"({"bilateral_radius": 99999552965164})", R"({"mu_m": 1e300})",
+                           R"({"camera": [1e39, 1, 1, 1]})", R"({"pyramid_iterations": [10, 5, 4.5]})",
+                           R"({"volume_resolution": -1e12})"}) {
+    Config c;
+    try {
+      from_json(nlohmann::json::parse(text), c);
+      ADD_FAILURE() << text << " was accepted";
+    } catch (const InputError& e) {
+      const std::string m = e.what();
+      EXPECT_TRUE(m.find("out of range") != std::string::npos || m.find("integer") != std::string::npos) << m;
+    }
+  }
 }
 
 uint64_t volume_checksum(const Volume& v) {
