@@ -34,7 +34,7 @@ E2eRun run_one(const std::string& name, const ScheduleTable& table, const Config
   for (size_t i = 0; i < frames.size(); ++i) {
     const FrameResult fr = p.process(frames[i]);
     if (!fr.pose.allFinite()) throw std::runtime_error(name + ": non-finite pose at frame " + std::to_string(i));
-    r.stats.add(fr, frames[i].timestamp_s);
+    r.stats.add(fr, frames[i].timestamp_s, i);
     progress.update(i + 1, name + ", tracked " + std::to_string(r.stats.tracked));
   }
   progress.finish();

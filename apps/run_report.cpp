@@ -154,6 +154,9 @@ void print_run_summary(FILE* f, const std::string& dir, const RunReport& r) {
   std::fprintf(f, "\nhlsfusion run summary\n");
   std::fprintf(f, "  frames            %d (tracked %d, integrated %d)\n", j["frames"].get<int>(),
                j["tracked_frames"].get<int>(), j["integrated_frames"].get<int>());
+  if (j.value("interrupted", false)) std::fprintf(f, "  interrupted       by signal %d: outputs cover the frames processed\n", j.value("interrupt_signal", 0));
+  if (j.value("lost_frames", 0) > 0)
+    std::fprintf(f, "  lost              %d frames (%d skipped unread)\n", j["lost_frames"].get<int>(), j["skipped_frames"].get<int>());
   std::fprintf(f, "  speed             %.1f FPS (%.1f ms per frame, pipeline only)\n", j["fps"].get<double>(),
                j["mean_frame_ms"].get<double>());
   if (r.ate)
