@@ -46,6 +46,9 @@ if(HF_SANITIZE OR HF_FUZZ)
   set(HF_SANITIZER_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
   add_compile_options(${HF_SANITIZER_FLAGS})
   add_link_options(${HF_SANITIZER_FLAGS})
+  # Link only the shared libraries used, as Debian's g++ does by default and clang does not:
+  # libsystemc.so, linked through hf_fpga, otherwise demands an sc_main from every executable.
+  add_link_options(-Wl,--as-needed)
 endif()
 if(HF_FUZZ)
   add_compile_options(-fsanitize=fuzzer-no-link)

@@ -19,9 +19,75 @@ echo "sanitize: built ${targets[*]} with $compiler -fsanitize=address,undefined"
 # halt_on_error: a UBSan report is a failure, not a line in a log nobody reads.
 export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:${ASAN_OPTIONS:-}"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1:${UBSAN_OPTIONS:-}"
+# Left to the Release run: each of these took over 15 s under ASan here (synthetic frames
+# rendered by the dozen, full-size fast-vs-ref comparisons, CLI runs of many frames), together
+# over half an hour; the code paths they cover are the ones the tests kept here run on smaller
+# inputs. Measured on the 2-core machine (docs/reliability.md).
+slow=(
+  BilateralFilterFast.EqualsRefLoopWithTableWeightBitForBit
+  BilateralFilterFast.NearRefOnSyntheticFrames
+  BilateralFilterFast.OtherRadiiAndSigmasNearRef
+  BilateralFilterFast.SameResultForAnyThreadCountAndReusesItsBuffer
+  BilateralFilterFast.TinyImagesHandleTheBorderExactly
+  Cli.ConfigFileValuesAreUsedAndFlagsOverrideThem
+  Cli.EvalScoresARunsMeshAgainstTheSyntheticScene
+  Cli.InitPoseAutoRuns
+  Cli.KernelsAccuracyWritesTheContractJson
+  Cli.KernelsEndToEndWritesTheContractJson
+  Cli.RunHwListPutsThoseKernelsInHw
+  Cli.RunScheduleHwKeepsCpuKernelsOnRef
+  Cli.SynthThenRunOnTheTumFolderThenEval
+  Cli.SyntheticRunWritesEveryOutput
+  Depth2VertexFast.EqualsRefOnSyntheticPyramids
+  FastTrackOnRealFrames.FusedSumsMatchRefTrackThenReduce
+  FastTrackOnRealFrames.IcpConvergesToRefPose
+  FastTrackOnRealFrames.ReduceMatchesRef
+  FastTrackOnRealFrames.SumsDoNotDependOnThreadCount
+  FastTrackOnRealFrames.TrackEqualsRefPerPixel
+  FastTrackOnRealFrames.UpdateAndCheckPoseEqualRef
+  HalfSampleFast.EqualsRefOnSyntheticPyramids
+  MarchingCubes.RoomSizedVolumeHasTheRoomsArea
+  Mm2mSampleFast.EqualsRefOnSyntheticFramesAtEveryRatio
+  Pipeline.DefaultNoisyRunStaysUnderTheAteBound
+  Pipeline.FastScheduleTracksLikeRef
+  Pipeline.GarbageFramesRevertThePoseAndTheRunGoesOn
+  Pipeline.HwScheduleTracksLikeRef
+  Pipeline.NoiseFreeShortRunTracksEveryFrame
+  Pipeline.StaticCameraStaysWithinOneMillimetre
+  PreprocessFast.ThreadCountDoesNotChangeAnyKernel
+  PreprocessFast.WholeChainStaysCloseToRef
+  ReconstructionError.MillionVerticesAgainstManySamples
+  Reliability.ASecondSignalExitsAtOnce
+  Reliability.CameraOutsideTheVolumeIsWarnedAtStart
+  Reliability.HwRunWritesAllItsOutputs
+  Reliability.KillNineLeavesACompleteTrajectory
+  Robustness.ALoadedMapContinuesTheRun
+  Robustness.FastIsIdenticalForOneTwoAndFourThreads
+  Robustness.GarbageFramesAreLostThenTrackingRecovers
+  SyntheticNoise.DepthErrorStdMatchesTheDisparityModel
+  SyntheticRender.CullingMatchesBruteForce
+  SyntheticRender.EveryTwentiethViewIsMostlyValidWithoutNoise
+  SyntheticRender.FrameTimeOnOneCore
+  SyntheticRender.FramesAreDeterministicAcrossRunsAndThreadCounts
+  SyntheticRender.NoiseFreeDepthMatchesAnalyticPlanes
+  SyntheticScene.SdfIsOneLipschitzAndBoundsTheSurfaceDistance
+  SyntheticScene.SurfaceSamplesLieOnTheSurface
+  SyntheticScene.SurfaceSamplesSkipHiddenContactFaces
+  SyntheticTumRoundTrip.ReaderGivesIdenticalFrames
+  Vertex2NormalFast.NearRefOnSyntheticPyramids
+  Vertex2NormalFast.TinyImagesClampLikeRef
+  VolumeFast.DirectVoxelWritesNeedInvalidateOccupancy
+  VolumeFast.IntegrateMatchesRefVoxelForVoxelOverFrames
+  VolumeFast.OddResolutionsMatchRef
+  VolumeFast.RaycastMatchesRefFromTrackedAndFreshPoses
+  VolumeFast.RaycastMatchesRefInEveryDirection
+  VolumeFast.ResetEmptiesTheCache
+  VolumeFast.StaleCacheIsRebuiltAfterRefIntegrate
+)
+exclude="NOT_BUILT|hls_target|^($(IFS='|'; echo "${slow[*]}"))\$"
 cd build-asan
 # NOT_BUILT: the placeholders gtest_discover_tests leaves for executables not built here.
-ctest --output-on-failure -j"$(nproc)" --timeout 900 -L 'unit|e2e' -E 'NOT_BUILT|hls_target' ${HF_SANITIZE_CTEST_ARGS:-}
+ctest --output-on-failure -j"$(nproc)" --timeout 900 -L 'unit|e2e' -E "$exclude" ${HF_SANITIZE_CTEST_ARGS:-}
 cd ..
 if [ -n "$fuzz_seconds" ]; then
   if [ "$fuzz" = ON ]; then scripts/fuzz.sh "$fuzz_seconds"; else echo "fuzz: SKIPPED (clang++ not found)"; fi

@@ -16,7 +16,12 @@ template <class Fetch>
 HF_ALWAYS_INLINE float volume_interp(const Fetch& fetch, int n, float inv_voxel, const Vec3f& p) {
   const float sx = p.x * inv_voxel - 0.5f, sy = p.y * inv_voxel - 0.5f, sz = p.z * inv_voxel - 0.5f;
   const float bx = std::floor(sx), by = std::floor(sy), bz = std::floor(sz);
-  const int ix = static_cast<int>(bx), iy = static_cast<int>(by), iz = static_cast<int>(bz);
+  // Clamped to [-1, n] before the cast, which is undefined for NaN or beyond int's range; the
+  // indices below are clamped to [0, n - 1] anyway, so every other sample is unchanged (and NaN
+  // gets index 0, what x86's conversion gave). max(-1, NaN) is -1: the NaN must be the second.
+  const float lo = -1.0f, hi = static_cast<float>(n);
+  const int ix = static_cast<int>(std::min(std::max(lo, bx), hi)), iy = static_cast<int>(std::min(std::max(lo, by), hi)),
+            iz = static_cast<int>(std::min(std::max(lo, bz), hi));
   const int x0 = std::clamp(ix, 0, n - 1), x1 = std::clamp(ix + 1, 0, n - 1);
   const int y0 = std::clamp(iy, 0, n - 1), y1 = std::clamp(iy + 1, 0, n - 1);
   const int z0 = std::clamp(iz, 0, n - 1), z1 = std::clamp(iz + 1, 0, n - 1);
