@@ -30,3 +30,14 @@ target_include_directories(fuzz_make_seeds PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(fuzz_make_seeds PRIVATE hf_io hf_core)
 
 add_custom_target(fuzzers DEPENDS ${HF_FUZZERS} fuzz_make_seeds)
+
+# ctest (the sanitizer build's unit label): every target replays its seeds and runs 2000 mutated
+# inputs, so a parser change that crashes on them fails the suite, not only the fuzz runs.
+add_test(NAME fuzz_seeds COMMAND fuzz_make_seeds ${CMAKE_BINARY_DIR}/fuzz-test-seeds
+                                 ${PROJECT_SOURCE_DIR}/../shared/data/icl_nuim_lr2.gt.freiburg)
+set_tests_properties(fuzz_seeds PROPERTIES LABELS unit FIXTURES_SETUP fuzz_seeds)
+foreach(target ${HF_FUZZERS})
+  string(REPLACE "fuzz_" "" name ${target})
+  add_test(NAME ${target}_smoke COMMAND ${target} -runs=2000 -timeout=10 ${CMAKE_BINARY_DIR}/fuzz-test-seeds/${name})
+  set_tests_properties(${target}_smoke PROPERTIES LABELS unit FIXTURES_REQUIRED fuzz_seeds)
+endforeach()
