@@ -2,8 +2,8 @@
 # The unit and e2e suites under AddressSanitizer + UndefinedBehaviorSanitizer, in a second build
 # folder (build-asan/, -O1 -g): the test executables of the CPU layers (core, kernels, io,
 # eval, pipeline, apps and the CLI they drive), not the csim-heavy hw/fpga ones nor benchmarks.
-# With clang the same folder also builds the libFuzzer targets, and `scripts/sanitize.sh 15`
-# then runs each of them 15 s (scripts/fuzz.sh). Any ASan/UBSan report fails the run.
+# With clang the same folder also builds the libFuzzer targets (each replays its seeds as a
+# unit test), and `scripts/sanitize.sh 15` then runs each of them 15 s (scripts/fuzz.sh). Any ASan/UBSan report fails the run.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 fuzz_seconds="${1:-}"
@@ -13,6 +13,7 @@ if command -v clang++ > /dev/null; then compiler=clang++; fuzz=ON; fi
 cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_COMPILER="$compiler" -DCMAKE_CXX_FLAGS_DEBUG="-O1 -g" \
   -DHF_SANITIZE=ON -DHF_FUZZ="$fuzz" > build-asan.log 2>&1 || { tail -30 build-asan.log; exit 1; }
 targets=(hlsfusion test_kernels test_io test_eval test_pipeline test_apps)
+[ "$fuzz" = ON ] && targets+=(fuzzers)  # their seed-replay ctests run with the unit label
 cmake --build build-asan -j"$(nproc)" --target "${targets[@]}" >> build-asan.log 2>&1 || { tail -50 build-asan.log; exit 1; }
 echo "sanitize: built ${targets[*]} with $compiler -fsanitize=address,undefined"
 
@@ -59,12 +60,15 @@ slow=(
   ReconstructionError.MillionVerticesAgainstManySamples
   Reliability.ASecondSignalExitsAtOnce
   Reliability.CameraOutsideTheVolumeIsWarnedAtStart
+  Reliability.GarbageFramesInASequence
   Reliability.HwRunWritesAllItsOutputs
   Reliability.KillNineLeavesACompleteTrajectory
+  Reliability.SavedMapsContinueAndRender
   Robustness.ALoadedMapContinuesTheRun
   Robustness.FastIsIdenticalForOneTwoAndFourThreads
   Robustness.GarbageFramesAreLostThenTrackingRecovers
   SyntheticNoise.DepthErrorStdMatchesTheDisparityModel
+  SyntheticNoise.ProjectorShadowsFallOnTheFarSideOfDepthEdges
   SyntheticRender.CullingMatchesBruteForce
   SyntheticRender.EveryTwentiethViewIsMostlyValidWithoutNoise
   SyntheticRender.FrameTimeOnOneCore
