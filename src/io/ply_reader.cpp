@@ -1,5 +1,6 @@
 // PLY vertex reader (ascii and binary_little_endian), enough to score a mesh written by this or
 // another tool: the vertex element must come first; faces are not needed for vertex-based scores.
+#include <algorithm>
 #include <cstring>
 #include <fstream>
 #include <sstream>
@@ -96,8 +97,14 @@ eval::Mesh read_ply_vertices(const std::string& path) {
   if (ix < 0 || iy < 0 || iz < 0) throw InputError(path + ": PLY vertices have no x, y, z properties");
   const bool normals = inx >= 0 && iny >= 0 && inz >= 0;
 
+  // The header's count is not trusted for the allocation (fuzz/ply_fuzz.cpp found a count of
+  // 4e34 reserved at once): every vertex takes at least one byte of what is left of the file.
+  const std::streampos body = in.tellg();
+  in.seekg(0, std::ios::end);
+  const std::streamoff left = in.tellg() - body;
+  in.seekg(body);
   eval::Mesh mesh;
-  mesh.vertices.reserve(vertex_count);
+  mesh.vertices.reserve(std::min(vertex_count, static_cast<size_t>(std::max<std::streamoff>(left, 0))));
   std::vector<double> values(props.size());
   std::vector<unsigned char> row(stride);
   for (size_t v = 0; v < vertex_count; ++v) {

@@ -61,5 +61,23 @@ TEST(PlyReader, BrokenFilesNameThemselves) {
   }
 }
 
+// A header claiming more vertices than the file can hold is a truncated file, not an attempt to
+// allocate them all (fuzz/ply_fuzz.cpp found 4e34 vertices reserved: std::length_error).
+TEST(PlyReader, AHugeVertexCountIsTruncationNotAnAllocation) {
+  test::TempDir dir("ply_huge");
+  const std::string header = "ply\nformat FMT 1.0\nelement vertex 42222222222222222222222222222222222\n"
+                             "property float x\nproperty float y\nproperty float z\nend_header\n";
+  for (const char* fmt : {"ascii", "binary_little_endian"}) {
+    std::string h = header;
+    h.replace(h.find("FMT"), 3, fmt);
+    std::ofstream(dir.str("huge.ply"), std::ios::binary) << h << "1 0 0\n";
+    EXPECT_TRUE(test::fails_naming([&] { read_ply_vertices(dir.str("huge.ply")); }, {"huge.ply"})) << fmt;
+  }
+  std::ofstream(dir.str("many.ply"), std::ios::binary)
+      << "ply\nformat ascii 1.0\nelement vertex 4000000000000000000\nproperty float x\nproperty float y\n"
+         "property float z\nend_header\n1 0 0\n";
+  EXPECT_TRUE(test::fails_naming([&] { read_ply_vertices(dir.str("many.ply")); }, {"many.ply", "PLY ends after 1"}));
+}
+
 }  // namespace
 }  // namespace hf::io
