@@ -3,7 +3,8 @@
 # C++14 check of what Vitis's clang front end sees (scripts/check_cxx14.sh).
 set -euo pipefail
 packages=(build-essential cmake libeigen3-dev libpng-dev libcli11-dev nlohmann-json3-dev
-          libgtest-dev libbenchmark-dev libomp-dev libsystemc-dev clang)
+          libgtest-dev libbenchmark-dev libomp-dev libsystemc-dev
+          clang libclang-rt-dev)  # clang: the C++14 check (scripts/check_cxx14.sh) and the libFuzzer targets (scripts/fuzz.sh)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

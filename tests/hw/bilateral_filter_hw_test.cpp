@@ -111,10 +111,10 @@ TEST(BilateralFilterHw, RejectsRadiiWithoutADesign) {
   hw::HwContext ctx;  // this test's own hw buffers and counts
   Image<float> out;
   const Image<float> in(8, 8, 1.0f);
-  EXPECT_THROW(hw::bilateral_filter(ctx, out, in, BilateralParams{3, 4.0f, 0.1f}), std::invalid_argument);
-  EXPECT_THROW(hw::bilateral_filter(ctx, out, in, BilateralParams{0, 4.0f, 0.1f}), std::invalid_argument);
-  EXPECT_THROW(hw::bilateral_filter(ctx, out, Image<float>(641, 8, 1.0f), BilateralParams{}), std::invalid_argument);
-  EXPECT_THROW(hw::bilateral_filter(ctx, out, in, BilateralParams{2, 4.0f, 0.005f}), std::invalid_argument);
+  EXPECT_THROW(hw::bilateral_filter(ctx, out, in, BilateralParams{3, 4.0f, 0.1f}), InputError);
+  EXPECT_THROW(hw::bilateral_filter(ctx, out, in, BilateralParams{0, 4.0f, 0.1f}), InputError);
+  EXPECT_THROW(hw::bilateral_filter(ctx, out, Image<float>(641, 8, 1.0f), BilateralParams{}), InputError);
+  EXPECT_THROW(hw::bilateral_filter(ctx, out, in, BilateralParams{2, 4.0f, 0.005f}), InputError);
 }
 
 }  // namespace

@@ -89,7 +89,7 @@ TEST(HalfSampleHw, OddSizesDropTheLastRowAndColumnAsRef) {
 TEST(HalfSampleHw, RejectsImagesBeyondTheDesign) {
   hw::HwContext ctx;  // this test's own hw buffers and counts
   Image<float> out;
-  EXPECT_THROW(hw::half_sample(ctx, out, Image<float>(644, 4, 1.0f), HalfSampleParams{}), std::invalid_argument);
+  EXPECT_THROW(hw::half_sample(ctx, out, Image<float>(644, 4, 1.0f), HalfSampleParams{}), InputError);
 }
 
 }  // namespace

@@ -118,8 +118,8 @@ TEST(IntegrateHw, RejectsSizesBeyondTheDesign) {
   hw::HwContext ctx;  // this test's own hw buffers and counts
   Volume ok(8, 1.0f);
   const Image<float> wide(641, 2, 1.0f), tall(2, 481, 1.0f);
-  EXPECT_THROW(hw::integrate(ctx, ok, tall, k320(), Pose::Identity(), IntegrateParams{}), std::invalid_argument);
-  EXPECT_THROW(hw::integrate(ctx, ok, wide, k320(), Pose::Identity(), IntegrateParams{}), std::invalid_argument);
+  EXPECT_THROW(hw::integrate(ctx, ok, tall, k320(), Pose::Identity(), IntegrateParams{}), InputError);
+  EXPECT_THROW(hw::integrate(ctx, ok, wide, k320(), Pose::Identity(), IntegrateParams{}), InputError);
 }
 
 }  // namespace

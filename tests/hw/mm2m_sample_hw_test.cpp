@@ -66,9 +66,9 @@ TEST(Mm2mSampleHw, ZeroStaysZeroAndUnitsAreHonoured) {
 TEST(Mm2mSampleHw, RejectsWhatTheDesignCannotDo) {
   hw::HwContext ctx;  // this test's own hw buffers and counts
   Image<float> out;
-  EXPECT_THROW(hw::mm2m_sample(ctx, out, Image<uint16_t>(16, 8), Mm2mParams{3, 1000.0f}), std::invalid_argument);
-  EXPECT_THROW(hw::mm2m_sample(ctx, out, Image<uint16_t>(641, 8), Mm2mParams{2, 1000.0f}), std::invalid_argument);
-  EXPECT_THROW(hw::mm2m_sample(ctx, out, Image<uint16_t>(64, 481), Mm2mParams{2, 1000.0f}), std::invalid_argument);
+  EXPECT_THROW(hw::mm2m_sample(ctx, out, Image<uint16_t>(16, 8), Mm2mParams{3, 1000.0f}), InputError);
+  EXPECT_THROW(hw::mm2m_sample(ctx, out, Image<uint16_t>(641, 8), Mm2mParams{2, 1000.0f}), InputError);
+  EXPECT_THROW(hw::mm2m_sample(ctx, out, Image<uint16_t>(64, 481), Mm2mParams{2, 1000.0f}), InputError);
 }
 
 }  // namespace

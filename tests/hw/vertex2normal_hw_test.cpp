@@ -89,7 +89,7 @@ TEST(Vertex2NormalHw, AHoleInvalidatesItselfAndItsFourNeighbours) {
 TEST(Vertex2NormalHw, RejectsImagesBeyondTheDesign) {
   hw::HwContext ctx;  // this test's own hw buffers and counts
   Image<Vec3f> out;
-  EXPECT_THROW(hw::vertex2normal(ctx, out, Image<Vec3f>(641, 2)), std::invalid_argument);
+  EXPECT_THROW(hw::vertex2normal(ctx, out, Image<Vec3f>(641, 2)), InputError);
 }
 
 }  // namespace

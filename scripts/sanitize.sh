@@ -1,0 +1,98 @@
+#!/usr/bin/env bash
+# The unit and e2e suites under AddressSanitizer + UndefinedBehaviorSanitizer, in a second build
+# folder (build-asan/, -O1 -g): the test executables of the CPU layers (core, kernels, io,
+# eval, pipeline, apps and the CLI they drive), not the csim-heavy hw/fpga ones nor benchmarks.
+# With clang the same folder also builds the libFuzzer targets (each replays its seeds as a
+# unit test), and `scripts/sanitize.sh 15` then runs each of them 15 s (scripts/fuzz.sh). Any ASan/UBSan report fails the run.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+fuzz_seconds="${1:-}"
+compiler=g++
+fuzz=OFF
+if command -v clang++ > /dev/null; then compiler=clang++; fuzz=ON; fi
+cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_COMPILER="$compiler" -DCMAKE_CXX_FLAGS_DEBUG="-O1 -g" \
+  -DHF_SANITIZE=ON -DHF_FUZZ="$fuzz" > build-asan.log 2>&1 || { tail -30 build-asan.log; exit 1; }
+targets=(hlsfusion test_kernels test_io test_eval test_pipeline test_apps)
+[ "$fuzz" = ON ] && targets+=(fuzzers)  # their seed-replay ctests run with the unit label
+cmake --build build-asan -j"$(nproc)" --target "${targets[@]}" >> build-asan.log 2>&1 || { tail -50 build-asan.log; exit 1; }
+echo "sanitize: built ${targets[*]} with $compiler -fsanitize=address,undefined"
+
+# halt_on_error: a UBSan report is a failure, not a line in a log nobody reads.
+export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:${ASAN_OPTIONS:-}"
+export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1:${UBSAN_OPTIONS:-}"
+# Left to the Release run: each of these took over 15 s under ASan here (synthetic frames
+# rendered by the dozen, full-size fast-vs-ref comparisons, CLI runs of many frames), together
+# over half an hour; the code paths they cover are the ones the tests kept here run on smaller
+# inputs. Measured on the 2-core machine (docs/reliability.md).
+slow=(
+  BilateralFilterFast.EqualsRefLoopWithTableWeightBitForBit
+  BilateralFilterFast.NearRefOnSyntheticFrames
+  BilateralFilterFast.OtherRadiiAndSigmasNearRef
+  BilateralFilterFast.SameResultForAnyThreadCountAndReusesItsBuffer
+  BilateralFilterFast.TinyImagesHandleTheBorderExactly
+  Cli.ConfigFileValuesAreUsedAndFlagsOverrideThem
+  Cli.EvalScoresARunsMeshAgainstTheSyntheticScene
+  Cli.InitPoseAutoRuns
+  Cli.KernelsAccuracyWritesTheContractJson
+  Cli.KernelsEndToEndWritesTheContractJson
+  Cli.RunHwListPutsThoseKernelsInHw
+  Cli.RunScheduleHwKeepsCpuKernelsOnRef
+  Cli.SynthThenRunOnTheTumFolderThenEval
+  Cli.SyntheticRunWritesEveryOutput
+  Depth2VertexFast.EqualsRefOnSyntheticPyramids
+  FastTrackOnRealFrames.FusedSumsMatchRefTrackThenReduce
+  FastTrackOnRealFrames.IcpConvergesToRefPose
+  FastTrackOnRealFrames.ReduceMatchesRef
+  FastTrackOnRealFrames.SumsDoNotDependOnThreadCount
+  FastTrackOnRealFrames.TrackEqualsRefPerPixel
+  FastTrackOnRealFrames.UpdateAndCheckPoseEqualRef
+  HalfSampleFast.EqualsRefOnSyntheticPyramids
+  MarchingCubes.RoomSizedVolumeHasTheRoomsArea
+  Mm2mSampleFast.EqualsRefOnSyntheticFramesAtEveryRatio
+  Pipeline.DefaultNoisyRunStaysUnderTheAteBound
+  Pipeline.FastScheduleTracksLikeRef
+  Pipeline.GarbageFramesRevertThePoseAndTheRunGoesOn
+  Pipeline.HwScheduleTracksLikeRef
+  Pipeline.NoiseFreeShortRunTracksEveryFrame
+  Pipeline.StaticCameraStaysWithinOneMillimetre
+  PreprocessFast.ThreadCountDoesNotChangeAnyKernel
+  PreprocessFast.WholeChainStaysCloseToRef
+  ReconstructionError.MillionVerticesAgainstManySamples
+  Reliability.ASecondSignalExitsAtOnce
+  Reliability.CameraOutsideTheVolumeIsWarnedAtStart
+  Reliability.GarbageFramesInASequence
+  Reliability.HwRunWritesAllItsOutputs
+  Reliability.KillNineLeavesACompleteTrajectory
+  Reliability.SavedMapsContinueAndRender
+  Robustness.ALoadedMapContinuesTheRun
+  Robustness.FastIsIdenticalForOneTwoAndFourThreads
+  Robustness.GarbageFramesAreLostThenTrackingRecovers
+  SyntheticNoise.DepthErrorStdMatchesTheDisparityModel
+  SyntheticNoise.ProjectorShadowsFallOnTheFarSideOfDepthEdges
+  SyntheticRender.CullingMatchesBruteForce
+  SyntheticRender.EveryTwentiethViewIsMostlyValidWithoutNoise
+  SyntheticRender.FrameTimeOnOneCore
+  SyntheticRender.FramesAreDeterministicAcrossRunsAndThreadCounts
+  SyntheticRender.NoiseFreeDepthMatchesAnalyticPlanes
+  SyntheticScene.SdfIsOneLipschitzAndBoundsTheSurfaceDistance
+  SyntheticScene.SurfaceSamplesLieOnTheSurface
+  SyntheticScene.SurfaceSamplesSkipHiddenContactFaces
+  SyntheticTumRoundTrip.ReaderGivesIdenticalFrames
+  Vertex2NormalFast.NearRefOnSyntheticPyramids
+  Vertex2NormalFast.TinyImagesClampLikeRef
+  VolumeFast.DirectVoxelWritesNeedInvalidateOccupancy
+  VolumeFast.IntegrateMatchesRefVoxelForVoxelOverFrames
+  VolumeFast.OddResolutionsMatchRef
+  VolumeFast.RaycastMatchesRefFromTrackedAndFreshPoses
+  VolumeFast.RaycastMatchesRefInEveryDirection
+  VolumeFast.ResetEmptiesTheCache
+  VolumeFast.StaleCacheIsRebuiltAfterRefIntegrate
+)
+exclude="NOT_BUILT|hls_target|^($(IFS='|'; echo "${slow[*]}"))\$"
+cd build-asan
+# NOT_BUILT: the placeholders gtest_discover_tests leaves for executables not built here.
+ctest --output-on-failure -j"$(nproc)" --timeout 900 -L 'unit|e2e' -E "$exclude" ${HF_SANITIZE_CTEST_ARGS:-}
+cd ..
+if [ -n "$fuzz_seconds" ]; then
+  if [ "$fuzz" = ON ]; then scripts/fuzz.sh "$fuzz_seconds"; else echo "fuzz: SKIPPED (clang++ not found)"; fi
+fi
