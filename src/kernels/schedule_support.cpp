@@ -1,19 +1,20 @@
 // The pipeline's configuration against each kernel's schedule (hlsfusion/schedule_support.hpp).
-// The hw limits are the designs' own constants (src/hw/top/*_top.hpp, raycast_hw.hpp) and the
-// checks their drivers make per call, so a configuration accepted here is one no driver rejects.
+// The hw limits are the designs' own constants (the tops' maxima from src/hw/hw_limits.hpp,
+// raycast_hw.hpp) and the checks their drivers make per call, so a configuration accepted here is
+// one no driver rejects.
 #include "hlsfusion/schedule_support.hpp"
 
 #include <algorithm>
 #include <cmath>
 
-#include "hw/top/bilateral_filter_top.hpp"
-#include "hw/top/depth2vertex_top.hpp"
-#include "hw/top/half_sample_top.hpp"
-#include "hw/top/integrate_top.hpp"
-#include "hw/top/mm2m_sample_top.hpp"
-#include "hw/top/reduce_top.hpp"
-#include "hw/top/track_top.hpp"
-#include "hw/top/vertex2normal_top.hpp"
+#include "kernels/bilateral_filter/bilateral_filter_top.hpp"
+#include "kernels/depth2vertex/depth2vertex_top.hpp"
+#include "kernels/half_sample/half_sample_top.hpp"
+#include "kernels/integrate/integrate_top.hpp"
+#include "kernels/mm2m_sample/mm2m_sample_top.hpp"
+#include "kernels/reduce/reduce_top.hpp"
+#include "kernels/track/track_top.hpp"
+#include "kernels/vertex2normal/vertex2normal_top.hpp"
 #include "kernels/raycast/raycast_hw.hpp"
 
 namespace hf {
