@@ -40,6 +40,23 @@ constexpr ArchFigure kTable54[] = {
     {Arch::hls, 4.13, 4.13, 242, 16, 51, 25, 48},
 };
 
+/// Table 4.2: resource utilisation Vivado HLS estimated for each kernel's top function, % of the
+/// xc7z020 (chapter 4's designs: bilateral_filter 5x5; no raycast).
+struct KernelResourceFigure {
+  const char* kernel;
+  int bram_pct, dsp_pct, ff_pct, lut_pct;
+};
+constexpr KernelResourceFigure kTable42[] = {
+    {"mm2m_sample", 0, 0, 5, 13},   {"bilateral_filter", 0, 21, 10, 19}, {"half_sample", 1, 2, 4, 17},
+    {"depth2vertex", 0, 4, 3, 11},  {"vertex2normal", 6, 16, 18, 35},   {"track", 89, 57, 43, 42},
+    {"reduce", 1, 38, 4, 11},       {"integrate", 100, 74, 48, 93},
+};
+inline const KernelResourceFigure* table42(const std::string& kernel) {
+  for (const KernelResourceFigure& f : kTable42)
+    if (kernel == f.kernel) return &f;
+  return nullptr;
+}
+
 /// The thesis's figure for architecture a, or nullptr (the hybrid was left as an open question).
 inline const ArchFigure* table54(Arch a) {
   for (const ArchFigure& f : kTable54)
