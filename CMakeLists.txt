@@ -125,7 +125,7 @@ if(NOT HF_SYSTEMC_INCLUDE_DIR OR NOT HF_SYSTEMC_LIBRARY)
 endif()
 file(GLOB_RECURSE HF_FPGA_SRC CONFIGURE_DEPENDS src/fpga/*.cpp)
 add_library(hf_fpga STATIC ${HF_FPGA_SRC})
-target_link_libraries(hf_fpga PUBLIC hf_kernels ${HF_SYSTEMC_LIBRARY} Threads::Threads)
+target_link_libraries(hf_fpga PUBLIC hf_kernels ${HF_SYSTEMC_LIBRARY} Threads::Threads PRIVATE hf_eval)
 target_include_directories(hf_fpga PRIVATE src)
 target_include_directories(hf_fpga SYSTEM PRIVATE ${HF_SYSTEMC_INCLUDE_DIR})
 

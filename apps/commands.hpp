@@ -111,6 +111,9 @@ struct FpgaOptions {
   bool verify = false;
   std::string json, gantt, markdown;
   std::vector<std::string> part_parameters;  ///< "NAME=VALUE": what-if changes to the part
+  bool select = false;     ///< the offload choice (eq. 5.1 and the model's optimum)
+  int volume_resolution = 0, tracking_rate = 0, integration_rate = 0;  ///< --arch full / --select: 0 = run's defaults
+  std::string cpu = "a9";  ///< --arch full / --select: how kernels on the CPU are timed
 };
 void add_fpga_command(CLI::App& app, FpgaOptions& o);
 int fpga_command(const FpgaOptions& o, const CLI::App& sub);

@@ -18,9 +18,18 @@ namespace hf::cli {
 
 void add_fpga_command(CLI::App& app, FpgaOptions& o) {
   add_source_options(app, o.source);
-  app.add_option("--arch", o.arch, "coexistence, block, hls, hybrid, or all (the hybrid with 2 and 4 ports)")
+  app.add_option("--arch", o.arch,
+                 "coexistence, block, hls, hybrid, all (the hybrid with 2 and 4 ports), or full (the whole frame, "
+                 "with the work a run of --synthetic / --dataset measures)")
       ->capture_default_str();
-  app.add_option("--part", o.part, "zynq7020 (ZedBoard, the thesis's) or zu9eg (ZCU102)")->capture_default_str();
+  app.add_option("--part", o.part, "zynq7020 (ZedBoard, the thesis's) or zu9eg (ZCU102); all: both (--arch full, --select)")
+      ->capture_default_str();
+  app.add_flag("--select", o.select,
+               "Offload choice: eq. 5.1's optimum and the SoC model's over every subset of the nine kernels that fits");
+  app.add_option("--cpu", o.cpu,
+                 "--arch full / --select: kernels on the CPU timed as a9 (ref here, scaled per kernel by thesis "
+                 "table 3.1), ref or fast (as measured here)")
+      ->capture_default_str();
   app.add_option("--part-param", o.part_parameters,
                  "What if: NAME=VALUE changes one part parameter (e.g. ddr.mixed=0.65, dma_outstanding=2); repeatable");
   app.add_option("--clock-mhz", o.clock_mhz, "Fabric clock (default: the part's: 100 zynq7020, 300 zu9eg)");
@@ -28,16 +37,25 @@ void add_fpga_command(CLI::App& app, FpgaOptions& o) {
       ->capture_default_str();
   app.add_option("--hybrid-ports", o.hybrid_ports, "hybrid: DMAs / ports for the 256-bit element (2 or 4)")
       ->capture_default_str();
-  app.add_option("--frames", o.frames, "Frames the timed model runs back to back (steady state: 1 .. N-2)")
+  app.add_option("--frames", o.frames,
+                 "Frames the timed model runs back to back (steady state: 1 .. N-2); --arch full / --select: frames "
+                 "of the sequence measured and modelled (default 30)")
       ->capture_default_str();
   app.add_option("--verify-frames", o.verify_frames, "--verify: frames C-simulated")->capture_default_str();
   app.add_option("--ratio", o.ratio, "mm2m_sample's ratio, sensor / compute size (1, 2, 4, 8)")->capture_default_str();
+  app.add_option("--volume-resolution", o.volume_resolution, "--arch full / --select: voxels per side (default: run's)");
+  app.add_option("--tracking-rate", o.tracking_rate, "--arch full / --select: track every Nth frame (default: run's)");
+  app.add_option("--integration-rate", o.integration_rate,
+                 "--arch full / --select: integrate every Nth frame (default: run's)");
   app.add_flag("--verify", o.verify,
                "C-simulate each architecture on --synthetic or --dataset frames against the per-kernel hw schedule");
   app.add_option("--json", o.json, "Write the figures as JSON");
   app.add_option("--gantt", o.gantt, "Draw the schedule of the first three frames as a PNG (one --arch)");
   app.add_option("--markdown", o.markdown, "Write the model-vs-thesis tables as Markdown (docs/fpga_results.md)");
 }
+
+/// --arch full and --select (fpga_full.cpp).
+int fpga_full_command(const FpgaOptions& o, const CLI::App& sub, const fpga::ModelOptions& mo);  // fpga_full.cpp
 
 namespace {
 
@@ -94,13 +112,15 @@ std::vector<fpga::VerifyCounts> verify(const FpgaOptions& o, const std::vector<V
 }  // namespace
 
 int fpga_command(const FpgaOptions& o, const CLI::App& sub) {
-  (void)sub;
-  const std::vector<Variant> variants = variants_of(o);
-  fpga::part_by_name(o.part);  // an unknown part is a usage error before anything runs
-  if (!o.gantt.empty() && variants.size() != 1) throw UsageError("--gantt draws one architecture: give --arch NAME");
-  if (o.frames < 3) throw UsageError("--frames must be at least 3 (the steady state is frames 1 .. N-2)");
+  const bool whole_frame = o.arch == "full" || o.select;
+  if (o.select && o.arch != "all" && o.arch != "full") throw UsageError("--select chooses the placement itself: drop --arch");
+  const std::vector<Variant> variants = whole_frame ? std::vector<Variant>{} : variants_of(o);
+  if (!(whole_frame && o.part == "all")) fpga::part_by_name(o.part);  // an unknown part first
+  if (!whole_frame && !o.gantt.empty() && variants.size() != 1)
+    throw UsageError("--gantt draws one architecture: give --arch NAME");
+  if (!whole_frame && o.frames < 3) throw UsageError("--frames must be at least 3 (the steady state is frames 1 .. N-2)");
   if (o.verify_frames < 1) throw UsageError("--verify-frames must be positive");
-  if (!o.verify && (o.source.synthetic || !o.source.dataset.empty()))
+  if (!whole_frame && !o.verify && (o.source.synthetic || !o.source.dataset.empty()))
     throw UsageError("--synthetic / --dataset are the frames of --verify: add --verify");
   fpga::ModelOptions mo;
   mo.part = o.part;
@@ -113,10 +133,11 @@ int fpga_command(const FpgaOptions& o, const CLI::App& sub) {
     if (eq == std::string::npos) throw UsageError("--part-param wants NAME=VALUE (got '" + kv + "')");
     mo.part_parameters.push_back({kv.substr(0, eq), parse_numbers(kv.substr(eq + 1), 1, "--part-param " + kv)[0]});
   }
-  {  // a bad name or value is a usage error before anything runs
-    fpga::Part check = fpga::part_by_name(o.part);
+  for (const fpga::Part& p : fpga::parts()) {  // a bad name or value is a usage error before anything runs
+    fpga::Part check = p;
     for (const auto& [name, value] : mo.part_parameters) check = fpga::with_parameter(check, name, value);
   }
+  if (whole_frame) return fpga_full_command(o, sub, mo);
 
   std::vector<fpga::VerifyCounts> checked;
   if (o.verify) checked = verify(o, variants, mo);

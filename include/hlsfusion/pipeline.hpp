@@ -24,6 +24,9 @@ struct FrameResult {
   Pose pose;                ///< camera to volume frame after this frame
   double residual_rms_m = 0;    ///< of the last ICP iteration at level 0 (0 if not tracked)
   double inlier_fraction = 0;   ///< same
+  /// ICP iterations run per pyramid level (0 finest), each one track + reduce + update_pose: the
+  /// configured count unless update_pose converged earlier (the FPGA model's per-frame work).
+  std::array<int, 3> icp_iterations{};
   std::array<double, kKernelCount> kernel_ms{};  ///< wall time per kernel this frame
   double total_ms = 0;
 };

@@ -143,6 +143,7 @@ bool Pipeline::track(FrameResult& r) {
   // Coarse to fine; every level associates against the full-size model maps.
   for (int l = 2; l >= 0; --l) {
     for (int it = 0; it < config_.pyramid_iterations[l]; ++it) {
+      ++r.icp_iterations[l];
       if (schedules_[Kernel::track] == schedules_[Kernel::reduce] && schedules_[Kernel::track] != Schedule::ref) {
         // One optimised schedule for both: let it fuse them (fast writes no per-pixel image); the
         // pair's time is booked under track. ref keeps them apart so each is timed.

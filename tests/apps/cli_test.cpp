@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <set>
 #include <sstream>
 
 namespace {
@@ -302,4 +303,73 @@ TEST_F(Cli, FpgaRejectsUnknownNamesAsUsageErrors) {
   EXPECT_EQ(hlsfusion("fpga --bilateral 7x7").status, 2);
   EXPECT_EQ(hlsfusion("fpga --arch all --gantt " + path("g.png")).status, 2);
   EXPECT_EQ(hlsfusion("fpga --synthetic").status, 2);  // frames without --verify
+}
+
+// `hlsfusion fpga --arch full` / `--select` (issue 10): the whole frame with the work a run measured.
+TEST_F(Cli, FpgaFullPredictsBothPartsFromARunOfTheSequence) {
+  const Result r = hlsfusion("fpga --arch full --part all --synthetic --frames 5 --trajectory " + trajectory() +
+                             " --json " + path("full.json"));
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("bottleneck"), std::string::npos) << r.output;
+  const nlohmann::json j = read_json(path("full.json"));
+  EXPECT_EQ(j["frames"], 5);
+  ASSERT_EQ(j["full"].size(), 2u);
+  double fps[2] = {0, 0};
+  for (int p = 0; p < 2; ++p) {
+    const nlohmann::json& f = j["full"][p];
+    for (const char* key : {"mean_frame_ms", "p90_frame_ms", "fps", "bottleneck", "kernels", "resources",
+                            "front_architecture", "tracking_rate", "integration_rate", "time_by_bound"})
+      EXPECT_TRUE(f.contains(key)) << key;
+    fps[p] = f["fps"].get<double>();
+    EXPECT_GT(fps[p], 0);
+    for (const char* key : {"bram18k", "dsp", "ff", "lut", "fits"}) EXPECT_TRUE(f["resources"].contains(key)) << key;
+    // Every kernel of the loop appears, each on the FPGA with its resources.
+    std::set<std::string> names;
+    for (const auto& k : f["kernels"]) {
+      names.insert(k["kernel"].get<std::string>());
+      if (k["where"] == "FPGA") {
+        EXPECT_TRUE(k.contains("resources")) << k["kernel"];
+      }
+    }
+    for (const char* k : {"track", "reduce", "update_pose", "check_pose", "integrate", "raycast"})
+      EXPECT_TRUE(names.count(k)) << k;
+  }
+  EXPECT_GT(fps[1], fps[0]);  // the ZCU102 outruns the ZedBoard
+}
+
+TEST_F(Cli, FpgaFullRunsOnADatasetAndDrawsTheFrame) {
+  ASSERT_EQ(hlsfusion("synth --frames 4 --out " + path("tum") + " --trajectory " + trajectory()).status, 0);
+  const Result r = hlsfusion("fpga --arch full --dataset " + path("tum") + " --frames 4 --part zu9eg --gantt " +
+                             path("full.png") + " --json " + path("d.json"));
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_GT(fs::file_size(path("full.png")), 1000u);
+  EXPECT_EQ(read_json(path("d.json"))["full"][0]["part"], "zu9eg");
+}
+
+TEST_F(Cli, FpgaSelectGivesTheEquationsAndTheModelsOptimum) {
+  const Result r = hlsfusion("fpga --select --part zynq7020 --synthetic --frames 4 --trajectory " + trajectory() +
+                             " --json " + path("s.json"));
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("eq. 5.1"), std::string::npos) << r.output;
+  const nlohmann::json s = read_json(path("s.json"))["select"][0];
+  EXPECT_EQ(s["equation_5_1"]["subsets"], 512);  // exact: every subset of the nine
+  EXPECT_GT(s["equation_5_1"]["fitting"].get<int>(), 0);
+  EXPECT_TRUE(s["equation_5_1"]["resources"]["fits"].get<bool>());
+  EXPECT_TRUE(s["model_optimum"]["resources"]["fits"].get<bool>());
+  // Each optimum beats leaving everything on the PS, and the model's own choice is at least as
+  // fast under the model as eq. 5.1's.
+  const double all_cpu = s["all_on_cpu_ms"].get<double>();
+  EXPECT_LT(s["equation_5_1"]["objective_ms"].get<double>(), all_cpu);
+  EXPECT_LE(s["model_optimum"]["model_ms"].get<double>(), s["equation_5_1"]["model_ms"].get<double>() * 1.01);
+}
+
+TEST_F(Cli, FpgaFullRejectsBadOptions) {
+  EXPECT_EQ(hlsfusion("fpga --select --arch block --synthetic").status, 2);
+  EXPECT_EQ(hlsfusion("fpga --arch full --cpu pentium --synthetic").status, 2);
+  EXPECT_EQ(hlsfusion("fpga --arch full --part virtex2 --synthetic").status, 2);
+  EXPECT_EQ(hlsfusion("fpga --arch full --part all --gantt " + path("g.png") + " --synthetic").status, 2);
+  EXPECT_EQ(hlsfusion("fpga --arch full --frames 0 --synthetic").status, 2);
+  const Result missing = hlsfusion("fpga --arch full --dataset " + path("nowhere"));
+  EXPECT_EQ(missing.status, 1) << missing.output;
+  EXPECT_NE(missing.output.find("nowhere"), std::string::npos) << missing.output;
 }

@@ -2,6 +2,9 @@
 // bounds of the designs; lane counts come from the designs' own constants.
 #include "fpga/model/design_timing.hpp"
 
+#include <cmath>
+
+#include "eval/hw_cost_model.hpp"
 #include "kernels/half_sample/half_sample_hw.hpp"
 #include "kernels/mm2m_sample/mm2m_sample_hw.hpp"
 
@@ -86,6 +89,66 @@ sim::KernelSpec hls_stage_window(int in_w, int in_h, int radius, bool level0) {
   sim::KernelSpec k = map("half_sample", int64_t(in_w) * in_h, int64_t(in_w) * in_h,
                           int64_t(in_w / 2) * (in_h / 2), kHalfSampleDepth);
   k.out_start_iter = in_w + 1;  // the first 2x2 block is complete at pixel (1, 1)
+  return k;
+}
+
+namespace {
+
+/// The cost model's inputs for one call at level `level` (the other levels run no iteration).
+eval::HwCostInputs one_call(int w, int h, int level) {
+  eval::HwCostInputs in;
+  in.input_width = w;
+  in.input_height = h;
+  in.ratio = 1;
+  in.levels = 3;
+  for (int& it : in.icp_iterations) it = 0;
+  in.icp_iterations[level] = 1;
+  return in;
+}
+
+int64_t cycles_of(const eval::HwCostEstimate& e) { return static_cast<int64_t>(std::llround(e.cycles)); }
+
+}  // namespace
+
+sim::KernelSpec track(int w, int h, int level) {
+  const int64_t px = int64_t(w >> level) * (h >> level);
+  sim::KernelSpec k = map("track", cycles_of(eval::hw_cost_track(one_call(w, h, level))), px + int64_t(w) * h, px,
+                          60);
+  return k;
+}
+
+sim::KernelSpec reduce(int w, int h, int level) {
+  const int64_t px = int64_t(w >> level) * (h >> level);
+  sim::KernelSpec k = map("reduce", cycles_of(eval::hw_cost_reduce(one_call(w, h, level))), px, 32, 10);
+  k.in_end_iter = px;
+  k.out_start_iter = k.iterations - 32;  // the sums leave once the last pixel is in
+  return k;
+}
+
+sim::KernelSpec integrate(int w, int h, int volume_res, double voxels) {
+  eval::HwCostInputs in = one_call(w, h, 0);
+  in.volume_resolution = volume_res;
+  in.integrate_voxels_per_frame = voxels > 0 ? voxels : 1;
+  const int64_t v = static_cast<int64_t>(std::llround(voxels));
+  sim::KernelSpec k = map("integrate", cycles_of(eval::hw_cost_integrate(in)), int64_t(w) * h + v, v, 80);
+  k.out_start_iter = int64_t(w) * h;  // the voxel loop starts once the depth block is on chip
+  return k;
+}
+
+int64_t raycast_bitmap_words(int volume_res) {
+  const int64_t nb = (volume_res + 7) / 8;
+  return (nb * nb * nb + 31) / 32;
+}
+
+sim::KernelSpec raycast(int w, int h, int volume_res, double steps, double fetches) {
+  eval::HwCostInputs in = one_call(w, h, 0);
+  in.volume_resolution = volume_res;
+  in.raycast_steps_per_frame = steps > 0 ? steps : 1;
+  in.raycast_brick_fetches_per_frame = fetches > 0 ? fetches : 1;
+  const int64_t voxels = static_cast<int64_t>(std::llround(fetches)) * kBrickVoxels;
+  sim::KernelSpec k = map("raycast", cycles_of(eval::hw_cost_raycast(in)), raycast_bitmap_words(volume_res) + voxels,
+                          int64_t(w) * h, 100);
+  k.out_start_iter = raycast_bitmap_words(volume_res);  // rays start once the bitmap is on chip
   return k;
 }
 

@@ -36,6 +36,31 @@ sim::KernelSpec hls_stage_input(int in_w, int in_h, int ratio, bool level0);
 /// pixel per cycle (levels >= 1).
 sim::KernelSpec hls_stage_window(int in_w, int in_h, int radius, bool level0);
 
+// The four loop kernels of the tracking and mapping half (issue 10). Their cycles are the hw cost
+// model's (src/eval/hw_cost_model.hpp) for one call with the C-simulation's counts, so the SoC
+// model and the cost model agree by construction on the compute; what the SoC adds is the DMAs,
+// the ports, the DRAM and the PS.
+constexpr int kTrackInBits = 192;   ///< TrackInWord: vertex + normal, 6 floats
+constexpr int kTrackOutBits = 256;  ///< TrackWord: result, error, J[6]
+constexpr int kSumBits = 128;       ///< reduce's 98-bit accumulators as 128-bit words
+constexpr int kVoxelBits = 32;      ///< VoxelWord: int16 tsdf, int16 weight
+constexpr int kMapPointBits = 96;   ///< raycast's vertex / normal maps: 3 floats per pixel
+
+/// track_hw, one call at pyramid level `level` of a w x h compute size (model maps w x h): its
+/// input is the level's pixels and the model's words (the scratchpad refills), one stream.
+sim::KernelSpec track(int w, int h, int level);
+/// reduce_hw, one call over the level's pixels: the 32 sums leave at the end.
+sim::KernelSpec reduce(int w, int h, int level);
+/// integrate_hw: the depth copy, then `voxels` frustum-box voxels read, updated and written.
+sim::KernelSpec integrate(int w, int h, int volume_res, double voxels);
+/// raycast_hw: the empty-brick bitmap, `steps` march iterations, `fetches` brick refills (729
+/// voxels each) as input; vertex and normal per pixel out.
+sim::KernelSpec raycast(int w, int h, int volume_res, double steps, double fetches);
+/// raycast's empty-brick bitmap words (32 bricks of 8^3 each) for a volume side.
+int64_t raycast_bitmap_words(int volume_res);
+constexpr int kBrickVoxels = 729;     ///< 9^3: a brick of 8^3 cells and its apron
+constexpr int kBrickRowBytes = 36;    ///< one burst: a brick row of 9 voxels
+
 /// A pipelined pass-through with fan-out (AXI4-Stream broadcaster): one element per cycle.
 sim::KernelSpec broadcast(const char* name, int64_t elems);
 /// An AXI4-Stream width converter: `narrow` elements per cycle on its narrow side.

@@ -22,6 +22,8 @@ Part zynq7020() {
   p.ddr_latency_ns = 150;
   p.call_overhead_us = 5;
   p.budget = {280, 220, 106400, 53200};
+  p.ps_cpu = "dual Cortex-A9 at 667 MHz (one core runs the loop)";
+  p.ps_speed_vs_a9 = 1;
   p.sources = {
       {"clock_mhz", "thesis 5.2.2: every IP core at 10 ns"},
       {"ports", "thesis 5.2.2-5.3: four AXI_HP ports and the ACP, so at most five coexisting accelerators"},
@@ -38,6 +40,7 @@ Part zynq7020() {
       {"call_overhead_us", "estimate, not measured in the thesis: the PS writes a call's AXI-Lite and DMA "
                            "registers over the GP port (~16 accesses of ~0.2 us) and takes its completion interrupt"},
       {"budget", "xc7z020 data sheet: 280 BRAM18K, 220 DSP48E1, 106,400 FF, 53,200 LUT"},
+      {"ps_speed_vs_a9", "1: the ZedBoard's Cortex-A9 is the CPU of thesis table 3.1"},
   };
   return p;
 }
@@ -56,6 +59,8 @@ Part zu9eg() {
   p.ddr_latency_ns = 120;
   p.call_overhead_us = 2;
   p.budget = {1824, 2520, 548160, 274080};
+  p.ps_cpu = "quad Cortex-A53 at 1.2 GHz (one core runs the loop)";
+  p.ps_speed_vs_a9 = 1.8;
   p.sources = {
       {"clock_mhz", "300 MHz: the HP ports run up to 333 MHz and pipelined HLS designs of this size close "
                     "timing near 300 MHz on -2 UltraScale+ parts; override with --clock-mhz"},
@@ -69,6 +74,8 @@ Part zu9eg() {
       {"ddr_latency_ns", "estimate"},
       {"call_overhead_us", "estimate: the Cortex-A53's register accesses and interrupt, about 2.5x faster than the A9's"},
       {"budget", "xczu9eg data sheet (DS891): 912 BRAM36 = 1,824 BRAM18K, 2,520 DSP48E2, 548,160 FF, 274,080 LUT"},
+      {"ps_speed_vs_a9", "assumed 1.8: the clock ratio 1.2 GHz / 667 MHz, taking the in-order dual-issue A53 and "
+                         "the out-of-order A9 as alike per clock on this code (not measured)"},
   };
   return p;
 }
@@ -99,11 +106,12 @@ Part with_parameter(Part p, const std::string& name, double v) {
   else if (name == "dma_outstanding") p.dma_outstanding = integer(1, 64);
   else if (name == "ddr_latency_ns") positive(0, 1e5), p.ddr_latency_ns = v;
   else if (name == "call_overhead_us") positive(0, 1e5), p.call_overhead_us = v;
+  else if (name == "ps_speed_vs_a9") positive(0.01, 100), p.ps_speed_vs_a9 = v;
   else
     throw std::invalid_argument("unknown part parameter '" + name +
                                 "' (clock_mhz, ports, port_bits, ddr_peak_mb_s, ddr.read_sequential, ddr.read_random, "
                                 "ddr.write_sequential, ddr.write_random, ddr.mixed, burst_bytes, dma_outstanding, "
-                                "ddr_latency_ns, call_overhead_us)");
+                                "ddr_latency_ns, call_overhead_us, ps_speed_vs_a9)");
   p.sources.push_back({name, "set by the user to " + std::to_string(v)});
   return p;
 }

@@ -39,13 +39,19 @@ struct Part {
   double ddr_latency_ns = 150;  ///< a burst's trip PL -> DRAM -> PL beyond its controller time (pipelined)
   double call_overhead_us = 5;  ///< PS cost of one accelerator call: AXI-Lite + DMA registers, completion interrupt
   ResourceBudget budget;
+  /// The PS's CPU, for kernels left on it (hlsfusion fpga --arch full / --select): its speed on
+  /// this code against the ZedBoard's Cortex-A9 at 667 MHz, whose per-kernel times thesis
+  /// table 3.1 gives.
+  std::string ps_cpu;
+  double ps_speed_vs_a9 = 1;
   /// (parameter, where its value comes from), for the docs and the JSON report.
   std::vector<std::pair<std::string, std::string>> sources;
 };
 
 /// `part` with one parameter changed, for what-if questions: clock_mhz, ports, port_bits,
 /// ddr_peak_mb_s, ddr.read_sequential, ddr.read_random, ddr.write_sequential, ddr.write_random,
-/// ddr.mixed, burst_bytes, dma_outstanding, ddr_latency_ns, call_overhead_us. An unknown name or
+/// ddr.mixed, burst_bytes, dma_outstanding, ddr_latency_ns, call_overhead_us,
+/// ps_speed_vs_a9. An unknown name or
 /// an out-of-range value: std::invalid_argument naming it. The change is recorded in `sources`.
 Part with_parameter(Part part, const std::string& name, double value);
 

@@ -27,6 +27,7 @@ namespace {
 
 struct CallRun {
   double start_ns = -1, end_ns = -1;
+  double ddr_start_ns = 0, ddr_end_ns = 0;  // the DRAM's busy time when the call started and ended
   bool started = false, done = false;
 };
 
@@ -69,6 +70,9 @@ class Run {
 
   CallRun& call(int frame, int i) { return calls_[static_cast<size_t>(frame) * plan_.calls.size() + i]; }
   const std::deque<sim::Activity>& activities() const { return activities_; }
+  double ddr_busy_ns() { return soc_.ddr().busy_ns(); }
+  double ddr_bytes() { return soc_.ddr().bytes_read() + soc_.ddr().bytes_written(); }
+  double ps_busy_ns() { return soc_.ps().busy_ns(); }
   const BusySnapshot& window_start() const { return snap_start_; }
   const BusySnapshot& window_end() const { return snap_end_; }
   double frame_start_ns(int f) { return call(f, 0).start_ns; }
@@ -135,6 +139,7 @@ class Run {
     CallRun& r = call(f, i);
     r.started = true;
     r.start_ns = soc_.now_ns();
+    r.ddr_start_ns = soc_.ddr().busy_ns();
     const CallPlan& c = plan_.calls[i];
     // The steady-state window runs from frame 1's first call to frame F-2's end.
     if (f == 1 && i == 0) snapshot(snap_start_);
@@ -143,7 +148,7 @@ class Run {
       wake_at(release_ns_[f + ahead_]);
     }
     sc_core::sc_spawn([this, f, i, &c, &r] {
-      soc_.ps().use(part_.call_overhead_us * 1000.0);
+      soc_.ps().use(c.ps_ns >= 0 ? c.ps_ns : part_.call_overhead_us * 1000.0);
       std::vector<std::unique_ptr<sim::StreamFifo>> fifos;
       for (int64_t cap : c.fifo_capacity) fifos.push_back(std::make_unique<sim::StreamFifo>(cap));
       const size_t n = c.dmas.size() + c.blocks.size();
@@ -158,10 +163,10 @@ class Run {
         sim::Activity* a = dma_rec[k];
         if (d.write)
           soc_.spawn_dma_write(d.port, stream_id(f, i, k), d.bytes, d.elem_bits, fifos[d.fifo].get(), a, &done,
-                               &finished[k]);
+                               &finished[k], d.burst_bytes);
         else
           soc_.spawn_dma_read(d.port, stream_id(f, i, k), d.bytes, d.elem_bits, fifos[d.fifo].get(), a, &done,
-                              &finished[k]);
+                              &finished[k], d.burst_bytes, d.scattered);
         ++k;
       }
       for (const BlockPlan& b : c.blocks) {
@@ -173,6 +178,7 @@ class Run {
       }
       while (std::count(finished.begin(), finished.end(), 1) < static_cast<long>(n)) sc_core::wait(done);
       r.end_ns = soc_.now_ns();
+      r.ddr_end_ns = soc_.ddr().busy_ns();
       r.done = true;
       // The call as a whole, unless its one block already carries the unit's name (coexistence).
       if (std::none_of(c.blocks.begin(), c.blocks.end(), [&](const BlockPlan& b) { return b.unit == c.unit; })) {
@@ -262,8 +268,9 @@ PlannedFrame plan_frame(const ArchPlan& plan, const std::vector<double>& d) {
   return pf;
 }
 
-/// What bounds one call when nothing else runs: the largest of each block's own cycles and each
-/// port direction's beats (or stream-side elements, one per cycle), as "what (time)".
+}  // namespace
+
+// Port time counts beats or stream-side elements (one per cycle), whichever is more.
 std::pair<std::string, double> call_bound(const CallPlan& c, const Part& part, double cycle_ns) {
   std::pair<std::string, double> best{"", 0};
   for (const BlockPlan& b : c.blocks) {
@@ -279,6 +286,8 @@ std::pair<std::string, double> call_bound(const CallPlan& c, const Part& part, d
     if (t > best.second) best = {name, t};
   return best;
 }
+
+namespace {
 
 /// The bottleneck: DRAM when it is the busiest shared resource and over 80 % busy; else, per level
 /// call, the bound of call_bound (the chained architectures change bound from level to level).
@@ -300,6 +309,27 @@ std::string find_bottleneck(const ArchPlan& plan, const Part& part, double cycle
 }
 
 }  // namespace
+
+PlanRun run_plan_once(const ArchPlan& plan, const Part& part, double clock_mhz) {
+  Run run(plan, part, clock_mhz, 1);
+  run.simulate();
+  PlanRun out;
+  double first = 1e300, last = 0;
+  for (size_t i = 0; i < plan.calls.size(); ++i) {
+    const CallRun& c = run.call(0, static_cast<int>(i));
+    out.start_ns.push_back(c.start_ns);
+    out.end_ns.push_back(c.end_ns);
+    out.ddr_busy_ns.push_back(c.ddr_end_ns - c.ddr_start_ns);
+    first = std::min(first, c.start_ns);
+    last = std::max(last, c.end_ns);
+  }
+  out.frame_ns = plan.calls.empty() ? 0 : last - first;
+  out.activities.assign(run.activities().begin(), run.activities().end());
+  out.ddr_busy_total_ns = run.ddr_busy_ns();
+  out.ddr_bytes = run.ddr_bytes();
+  out.ps_busy_ns = run.ps_busy_ns();
+  return out;
+}
 
 ModelResult simulate(const ModelOptions& o) {
   Part part = part_by_name(o.part);

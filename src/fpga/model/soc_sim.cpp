@@ -66,9 +66,9 @@ Ddr::Ddr(const Part& part) : peak_bytes_per_ns_(part.ddr_peak_mb_s * 1e6 / 1e9),
   sc_core::sc_spawn([this] { serve(); });
 }
 
-void Ddr::burst(int stream, bool write, int bytes) {
+void Ddr::burst(int stream, bool write, int bytes, bool scattered) {
   sc_core::sc_event done;
-  queue_.push_back({stream, write, bytes, &done});
+  queue_.push_back({stream, write, bytes, scattered, &done});
   arrived_.notify(sc_core::SC_ZERO_TIME);
   sc_core::wait(done);
 }
@@ -87,7 +87,7 @@ void Ddr::serve() {
     double eff;
     if (last_stream_ >= 0 && r.write != last_write_)
       eff = eff_.mixed;
-    else if (r.stream == last_stream_)
+    else if (r.stream == last_stream_ && !r.scattered)
       eff = r.write ? eff_.write_sequential : eff_.read_sequential;
     else
       eff = r.write ? eff_.write_random : eff_.read_random;
@@ -130,10 +130,10 @@ struct BurstWorkers {
 }  // namespace
 
 void Soc::spawn_dma_read(int port, int stream, int64_t bytes, int elem_bits, StreamFifo* out, Activity* rec,
-                         sc_core::sc_event* done, int* finished) {
+                         sc_core::sc_event* done, int* finished, int burst_bytes, bool scattered) {
   // A burst holds one of dma_outstanding slots from its request until its data has crossed the
   // port into the stream: the DMA's buffer.
-  const int burst = part_.burst_bytes;
+  const int burst = burst_bytes > 0 ? burst_bytes : part_.burst_bytes;
   const int64_t bursts = ceil_div(bytes, burst);
   const int64_t elems = ceil_div(bytes * 8, elem_bits);
   // Room for dma_outstanding more tokens than slots: the end-of-transfer tokens never block.
@@ -142,12 +142,12 @@ void Soc::spawn_dma_read(int port, int stream, int64_t bytes, int elem_bits, Str
   auto arrived = std::make_shared<sc_core::sc_event>();
   auto work = std::make_shared<BurstWorkers>();
   for (int w = 0; w < part_.dma_outstanding; ++w)
-    sc_core::sc_spawn([this, slots, back, arrived, work, stream, bytes, burst, bursts] {
+    sc_core::sc_spawn([this, slots, back, arrived, work, stream, bytes, burst, bursts, scattered] {
       for (;;) {
         slots->read(1);  // slots are granted in request order, so bursts are taken in order
         const int64_t b = work->next++;
         if (b >= bursts) return;
-        ddr_.burst(stream, false, static_cast<int>(std::min<int64_t>(burst, bytes - b * burst)));
+        ddr_.burst(stream, false, static_cast<int>(std::min<int64_t>(burst, bytes - b * burst)), scattered);
         wait_ns(part_.ddr_latency_ns);
         (*back)[b] = 1;
         arrived->notify(sc_core::SC_ZERO_TIME);
@@ -174,9 +174,9 @@ void Soc::spawn_dma_read(int port, int stream, int64_t bytes, int elem_bits, Str
 }
 
 void Soc::spawn_dma_write(int port, int stream, int64_t bytes, int elem_bits, StreamFifo* in, Activity* rec,
-                          sc_core::sc_event* done, int* finished) {
+                          sc_core::sc_event* done, int* finished, int burst_bytes) {
   // A burst holds one of dma_outstanding slots from entering the port until its write response.
-  const int burst = part_.burst_bytes;
+  const int burst = burst_bytes > 0 ? burst_bytes : part_.burst_bytes;
   const int64_t bursts = ceil_div(bytes, burst);
   const int64_t elems = ceil_div(bytes * 8, elem_bits);
   auto slots = std::make_shared<StreamFifo>(part_.dma_outstanding, part_.dma_outstanding);
@@ -223,7 +223,7 @@ void Soc::spawn_dma_write(int port, int stream, int64_t bytes, int elem_bits, St
 void Soc::spawn_kernel(const KernelSpec& k, StreamFifo* in, std::vector<StreamFifo*> outs, Activity* rec,
                        sc_core::sc_event* done, int* finished) {
   sc_core::sc_spawn([this, k, in, outs, rec, done, finished] {
-    constexpr int64_t kStep = 64;  // iterations simulated per step: fine enough for FIFOs of >= 2 steps
+    const int64_t kStep = k.step > 0 ? k.step : 64;
     rec->start_ns = now_ns();
     int64_t in_done = 0, out_done = 0;
     bool first_out = true;
@@ -249,7 +249,7 @@ void Soc::spawn_kernel(const KernelSpec& k, StreamFifo* in, std::vector<StreamFi
       }
     }
     rec->end_ns = now_ns();
-      *finished = 1;
+    *finished = 1;
     done->notify(sc_core::SC_ZERO_TIME);
   });
 }

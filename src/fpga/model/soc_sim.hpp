@@ -58,8 +58,9 @@ class Resource {
 class Ddr {
  public:
   explicit Ddr(const Part& part);
-  /// Blocks the calling process until the controller has moved the burst.
-  void burst(int stream, bool write, int bytes);
+  /// Blocks the calling process until the controller has moved the burst. `scattered`: the
+  /// stream's bursts are not consecutive (raycast's brick rows), so each opens a new row.
+  void burst(int stream, bool write, int bytes, bool scattered = false);
   /// Ends the server process (call before destruction, then run the kernel once more).
   void shutdown();
   double busy_ns() const { return busy_ns_; }
@@ -71,6 +72,7 @@ class Ddr {
     int stream;
     bool write;
     int bytes;
+    bool scattered;
     sc_core::sc_event* done;
   };
   void serve();
@@ -97,6 +99,10 @@ struct KernelSpec {
   int64_t out_elems = 0;
   int64_t out_start_iter = 0;
   int64_t latency_cycles = 0;
+  /// Iterations simulated per step: FIFOs must hold at least two steps' elements. Long calls
+  /// (integrate's millions of voxels) take larger steps with larger FIFOs: the same rates, fewer
+  /// events.
+  int64_t step = 64;
 };
 
 /// One interval of activity of a named unit (for the Gantt chart and the utilisations).
@@ -127,11 +133,12 @@ class Soc {
   Resource& ps() { return ps_; }
 
   /// The spawned processes of a call's blocks. Each returns at once; `done` is notified (and
-  /// *finished set) when the block has moved its last element.
+  /// *finished set) when the block has moved its last element. A read's `burst_bytes` (0: the
+  /// part's) and `scattered` describe a master that fetches small non-consecutive pieces.
   void spawn_dma_read(int port, int stream, int64_t bytes, int elem_bits, StreamFifo* out, Activity* rec,
-                      sc_core::sc_event* done, int* finished);
+                      sc_core::sc_event* done, int* finished, int burst_bytes = 0, bool scattered = false);
   void spawn_dma_write(int port, int stream, int64_t bytes, int elem_bits, StreamFifo* in, Activity* rec,
-                       sc_core::sc_event* done, int* finished);
+                       sc_core::sc_event* done, int* finished, int burst_bytes = 0);
   void spawn_kernel(const KernelSpec& k, StreamFifo* in, std::vector<StreamFifo*> outs, Activity* rec,
                     sc_core::sc_event* done, int* finished);
 
