@@ -9,6 +9,7 @@
 #include "commands.hpp"
 #include "fpga/arch/architectures.hpp"
 #include "fpga/model/part.hpp"
+#include "fpga/model/resources.hpp"
 #include "fpga/model/soc_model.hpp"
 #include "fpga_report.hpp"
 #include "hlsfusion/types.hpp"
@@ -26,6 +27,9 @@ void add_fpga_command(CLI::App& app, FpgaOptions& o) {
       ->capture_default_str();
   app.add_flag("--select", o.select,
                "Offload choice: eq. 5.1's optimum and the SoC model's over every subset of the nine kernels that fits");
+  app.add_flag("--resources", o.resources,
+               "Print the resource estimates (BRAM18K, DSP, FF, LUT) of each kernel's design and each architecture "
+               "for --part (all: both), beside the thesis's tables 4.2 and 5.4");
   app.add_option("--cpu", o.cpu,
                  "--arch full / --select: kernels on the CPU timed as a9 (ref here, scaled per kernel by thesis "
                  "table 3.1), ref or fast (as measured here)")
@@ -112,6 +116,18 @@ std::vector<fpga::VerifyCounts> verify(const FpgaOptions& o, const std::vector<V
 }  // namespace
 
 int fpga_command(const FpgaOptions& o, const CLI::App& sub) {
+  if (o.resources) {
+    std::string md;
+    for (const fpga::Part& p : fpga::parts())
+      if (o.part == "all" || o.part == p.name) md += fpga::resource_table_markdown(p) + "\n";
+    if (md.empty()) fpga::part_by_name(o.part);  // names the known parts
+    std::cout << md;
+    if (!o.markdown.empty()) {
+      std::ofstream out(o.markdown);
+      if (!(out << md)) throw InputError(o.markdown + ": cannot write");
+    }
+    return 0;
+  }
   const bool whole_frame = o.arch == "full" || o.select;
   if (o.select && o.arch != "all" && o.arch != "full") throw UsageError("--select chooses the placement itself: drop --arch");
   const std::vector<Variant> variants = whole_frame ? std::vector<Variant>{} : variants_of(o);

@@ -196,8 +196,8 @@ std::string explain_difference(const fpga::FullResult& r, const std::vector<fpga
   }
   std::sort(lines.rbegin(), lines.rend());
   std::string out;
-  for (size_t i = 0; i < lines.size() && i < 4; ++i) out += "        " + lines[i].second + "\n";
-  return out;
+  for (size_t i = 0; i < lines.size() && i < 4; ++i) out += (i ? "; " : "") + lines[i].second;
+  return out.empty() ? "no kernel on the FPGA" : out;
 }
 
 /// --select on one part: eq. 5.1 and the model's optimum.
@@ -261,12 +261,13 @@ nlohmann::json report_select(const fpga::ModelOptions& mo, const MeasuredWork& w
        fpga::describe_placement(model.on_fpga) + "\n";
   t += fmt("      %.2f ms per frame", model.model_ms) + fmt(" (%.1f FPS);", 1000 / model.model_ms) +
        fmt(" eq. 5.1 would say %.2f ms\n", model.objective_ms);
-  t += "  why they differ: eq. 5.1 times each kernel by its loops alone with free PS-PL communication; the "
-       "model adds each call's start on the PS (track and reduce are called per ICP iteration), the DMAs "
-       "through the ports and the DRAM, and overlaps what the data allows. For (a)'s placement:\n" +
-       explain_difference(eq_run, cand);
-  for (const auto& [cls, share] : eq_run.bound_share) t += (cls == "compute" ? "        frame time by bound: " : ", ") + cls + fmt(" %.0f %%", 100 * share);
-  t += "\n";
+  std::string why =
+      "eq. 5.1 times each kernel by its loops alone with free PS-PL communication; the model adds each call's start "
+      "on the PS (track and reduce are called per ICP iteration), the DMAs through the ports and the DRAM, and "
+      "overlaps what the data allows. ";
+  why += explain_difference(eq_run, cand) + "; frame time by bound:";
+  for (const auto& [cls, share] : eq_run.bound_share) why += " " + cls + fmt(" %.0f %%", 100 * share);
+  t += "  why they differ: " + why + "\n";
   text += t;
   return {{"part", part.name},
           {"clock_mhz", clock},
@@ -287,6 +288,7 @@ nlohmann::json report_select(const fpga::ModelOptions& mo, const MeasuredWork& w
             {"objective_ms", model.objective_ms},
             {"fitting", model.subsets_fitting},
             {"resources", resource_json(model.used, part.budget)}}},
+          {"why", why},
           {"resources_are_estimates", true}};
 }
 
@@ -345,8 +347,10 @@ int fpga_full_command(const FpgaOptions& o, const CLI::App& sub, const fpga::Mod
   out[o.select ? "select" : "full"] = per_part;
   if (!o.json.empty()) write_json(o.json, out);
   if (!o.markdown.empty()) {
-    std::ofstream md(o.markdown);
-    if (!(md << "```\n" << text << "```\n")) throw InputError(o.markdown + ": cannot write");
+    std::string md;
+    for (const nlohmann::json& p : per_part) md += (o.select ? select_markdown(p) : full_markdown(p)) + "\n";
+    std::ofstream out(o.markdown);
+    if (!(out << md)) throw InputError(o.markdown + ": cannot write");
   }
   return 0;
 }

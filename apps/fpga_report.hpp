@@ -27,6 +27,10 @@ nlohmann::json fpga_json(const fpga::ModelOptions& o, const fpga::ModelResult& r
 std::string fpga_markdown(const std::vector<std::pair<fpga::ModelOptions, fpga::ModelResult>>& runs,
                           const std::vector<fpga::VerifyCounts>& verified);
 
+/// Markdown of one part's `--arch full` / `--select` JSON (fpga_full_markdown.cpp).
+std::string full_markdown(const nlohmann::json& part);
+std::string select_markdown(const nlohmann::json& part);
+
 /// The schedule of the first `frames` frames as a PNG: a row per accelerator / stage and DMA.
 void write_fpga_gantt(const std::string& path, const fpga::ModelResult& r, int frames);
 

@@ -373,3 +373,12 @@ TEST_F(Cli, FpgaFullRejectsBadOptions) {
   EXPECT_EQ(missing.status, 1) << missing.output;
   EXPECT_NE(missing.output.find("nowhere"), std::string::npos) << missing.output;
 }
+
+TEST_F(Cli, FpgaResourcesTablesBothPartsBesideTheThesis) {
+  const Result r = hlsfusion("fpga --resources --part all --markdown " + path("r.md"));
+  ASSERT_EQ(r.status, 0) << r.output;
+  for (const char* s : {"zynq7020", "zu9eg", "integrate", "coexistence", "estimate"})
+    EXPECT_NE(r.output.find(s), std::string::npos) << s;
+  EXPECT_GT(fs::file_size(path("r.md")), 500u);
+  EXPECT_EQ(hlsfusion("fpga --resources --part virtex2").status, 2);
+}
