@@ -22,12 +22,6 @@ namespace hf::cli {
 
 namespace {
 
-std::string fmt(const char* f, double v) {
-  char buf[96];
-  std::snprintf(buf, sizeof buf, f, v);
-  return buf;
-}
-
 std::vector<std::string> parts_of(const std::string& part) {
   if (part != "all") return {part};
   std::vector<std::string> all;

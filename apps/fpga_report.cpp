@@ -11,13 +11,13 @@
 
 namespace hf::cli {
 
-namespace {
-
 std::string fmt(const char* f, double v) {
-  char buf[64];
+  char buf[96];
   std::snprintf(buf, sizeof buf, f, v);
   return buf;
 }
+
+namespace {
 
 /// "+4.1 %" of model against reference.
 std::string diff(double model, double ref) { return fmt("%+.1f %%", 100.0 * (model - ref) / ref); }

@@ -11,6 +11,9 @@
 
 namespace hf::cli {
 
+/// printf of one number, as a string (the reports' cells).
+std::string fmt(const char* format, double v);
+
 /// True when the options are the thesis's setup (zynq7020 at 100 MHz, 640x480, ratio 2, 3 levels),
 /// so its measured figures apply.
 bool thesis_setup(const fpga::ModelOptions& o, double clock_mhz);

@@ -4,6 +4,8 @@
 // on the CPU cost the PS their time.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
 #include <stdexcept>
 
 #include "eval/hw_cost_model.hpp"
@@ -36,6 +38,18 @@ double frame_ms(FullOptions o, const FrameWorkload& f) {
 }
 
 double rel(double a, double b) { return (a - b) / b; }
+
+/// A frame that runs every part: `iterations` per level, integrate's box, raycast's march.
+FrameWorkload every_part(std::array<int, 3> iterations, double voxels, double steps, double fetches) {
+  FrameWorkload f = front_only();
+  f.icp_iterations = iterations;
+  f.integrated = true;
+  f.integrate_voxels = voxels;
+  f.raycast = true;
+  f.raycast_steps = steps;
+  f.raycast_brick_fetches = fetches;
+  return f;
+}
 
 TEST(FullSystem, FirstFiveAloneEqualTheChapter5Prediction) {
   for (Arch a : {Arch::coexistence, Arch::block, Arch::hls, Arch::hybrid}) {
@@ -155,13 +169,7 @@ TEST(FullSystem, AKernelOnTheCpuCostsThePsItsTime) {
 }
 
 TEST(FullSystem, FasterPartGivesFasterFramesAndP90IsAnUpperPercentile) {
-  FrameWorkload f = front_only();
-  f.icp_iterations = {10, 5, 4};
-  f.integrated = true;
-  f.integrate_voxels = 1.6e6;
-  f.raycast = true;
-  f.raycast_steps = 2.7e6;
-  f.raycast_brick_fetches = 1700;
+  const FrameWorkload f = every_part({10, 5, 4}, 1.6e6, 2.7e6, 1700);
   FrameWorkload light = f;
   light.integrate_voxels = 4e5;
   FullOptions z7 = options(Arch::block), zu = options(Arch::block, "zu9eg");
@@ -197,16 +205,9 @@ TEST(FullSystem, BestFrontEndIsTheShortestSingleFrame) {
   EXPECT_NE(name, "");
 }
 
-
 TEST(FullSystem, AFrameIsTheSumOfItsFourParts) {
   // The offload search relies on it: the parts run one after another.
-  FrameWorkload f = front_only();
-  f.icp_iterations = {3, 2, 2};
-  f.integrated = true;
-  f.integrate_voxels = 5e5;
-  f.raycast = true;
-  f.raycast_steps = 1e6;
-  f.raycast_brick_fetches = 900;
+  FrameWorkload f = every_part({3, 2, 2}, 5e5, 1e6, 900);
   for (int k = 0; k < kKernelCount; ++k) f.cpu_ms[k] = 1.0 + k;
   for (int variant = 0; variant < 3; ++variant) {
     FullOptions o = options(Arch::coexistence);
