@@ -54,6 +54,19 @@ fpga::FullOptions full_options(const fpga::ModelOptions& mo, const MeasuredWork&
   return fo;
 }
 
+/// The designs sized for the run (hw_limits.hpp's maxima at the run's compute size, sensor and
+/// volume: `-D` builds them so), on the part's DSP family.
+fpga::ResourceOptions resource_options(const fpga::Part& part, const Config& cfg, int bilateral_radius) {
+  fpga::ResourceOptions ro = fpga::resource_options_for(part);
+  ro.bilateral_radius = bilateral_radius;
+  ro.max_cols = cfg.compute_width();
+  ro.max_rows = cfg.compute_height();
+  ro.sensor_cols = cfg.input_width;
+  ro.sensor_rows = cfg.input_height;
+  ro.volume_res = cfg.volume_resolution;
+  return ro;
+}
+
 fpga::Part part_with(const fpga::ModelOptions& mo, const std::string& part_name) {
   fpga::Part part = fpga::part_by_name(part_name);
   for (const auto& [name, value] : mo.part_parameters) part = fpga::with_parameter(part, name, value);
@@ -68,8 +81,7 @@ nlohmann::json report_full(const fpga::ModelOptions& mo, const MeasuredWork& wor
   fo.frames = work_on_ps(work, part.ps_speed_vs_a9);
   const fpga::FullResult r = fpga::simulate_full(fo);
   if (result_out) *result_out = r;
-  fpga::ResourceOptions ro = fpga::resource_options_for(part);
-  ro.bilateral_radius = fo.base.bilateral_radius;
+  const fpga::ResourceOptions ro = resource_options(part, work.config, fo.base.bilateral_radius);
 
   std::string t;
   t += "full system on " + r.part + fmt(" at %.0f MHz", r.clock_mhz) + " (" + part.device + ")\n";
@@ -88,7 +100,18 @@ nlohmann::json report_full(const fpga::ModelOptions& mo, const MeasuredWork& wor
   t += line;
   fpga::ResourceCount total;
   nlohmann::json kernels = nlohmann::json::array();
-  for (const fpga::FullKernelTime& k : r.kernels) {
+  // Every kernel on the part takes its resources, also one these frames never called (raycast
+  // before the model exists): such a kernel gets a row of zero time.
+  std::vector<fpga::FullKernelTime> rows = r.kernels;
+  const bool chained = std::any_of(rows.begin(), rows.end(),
+                                   [](const fpga::FullKernelTime& k) { return k.kernel.rfind("first five", 0) == 0; });
+  for (int k = 0; k < kKernelCount; ++k) {
+    const Kernel kk = static_cast<Kernel>(k);
+    if (!has_hw_design(kk) || !fo.on_fpga[k] || (chained && k <= static_cast<int>(Kernel::vertex2normal))) continue;
+    if (std::none_of(rows.begin(), rows.end(), [&](const fpga::FullKernelTime& row) { return row.kernel == kernel_name(kk); }))
+      rows.push_back({kernel_name(kk), "FPGA", 0, 0, 0, "not called in these frames"});
+  }
+  for (const fpga::FullKernelTime& k : rows) {
     nlohmann::json kj = {{"kernel", k.kernel},       {"where", k.where}, {"ms_per_frame", k.ms_per_frame},
                          {"share", k.share},         {"calls_per_frame", k.calls_per_frame},
                          {"bound", k.bound}};
@@ -202,8 +225,7 @@ nlohmann::json report_select(const fpga::ModelOptions& mo, const MeasuredWork& w
   const std::vector<fpga::FrameWorkload> on_ps = work_on_ps(work, part.ps_speed_vs_a9);
   const std::map<std::string, double> fpga_ms = isolated_fpga_ms(work.config, on_ps, clock);
   const double n = static_cast<double>(on_ps.size());
-  fpga::ResourceOptions ro = fpga::resource_options_for(part);
-  ro.bilateral_radius = mo.bilateral_radius;
+  const fpga::ResourceOptions ro = resource_options(part, work.config, mo.bilateral_radius);
   std::vector<fpga::OffloadKernel> cand;
   for (int k = 0; k < kKernelCount; ++k) {
     const Kernel kk = static_cast<Kernel>(k);

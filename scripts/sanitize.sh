@@ -32,6 +32,9 @@ slow=(
   BilateralFilterFast.TinyImagesHandleTheBorderExactly
   Cli.ConfigFileValuesAreUsedAndFlagsOverrideThem
   Cli.EvalScoresARunsMeshAgainstTheSyntheticScene
+  Cli.FpgaFullPredictsBothPartsFromARunOfTheSequence
+  Cli.FpgaFullRunsOnADatasetAndDrawsTheFrame
+  Cli.FpgaSelectGivesTheEquationsAndTheModelsOptimum
   Cli.InitPoseAutoRuns
   Cli.KernelsAccuracyWritesTheContractJson
   Cli.KernelsEndToEndWritesTheContractJson
