@@ -377,7 +377,7 @@ TEST_F(Cli, FpgaFullRejectsBadOptions) {
 TEST_F(Cli, FpgaResourcesTablesBothPartsBesideTheThesis) {
   const Result r = hlsfusion("fpga --resources --part all --markdown " + path("r.md"));
   ASSERT_EQ(r.status, 0) << r.output;
-  for (const char* s : {"zynq7020", "zu9eg", "integrate", "coexistence", "estimate"})
+  for (const char* s : {"xc7z020", "xczu9eg", "integrate", "coexistence", "estimate"})
     EXPECT_NE(r.output.find(s), std::string::npos) << s;
   EXPECT_GT(fs::file_size(path("r.md")), 500u);
   EXPECT_EQ(hlsfusion("fpga --resources --part virtex2").status, 2);
