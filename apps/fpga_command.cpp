@@ -37,7 +37,7 @@ void add_fpga_command(CLI::App& app, FpgaOptions& o) {
   app.add_option("--part-param", o.part_parameters,
                  "What if: NAME=VALUE changes one part parameter (e.g. ddr.mixed=0.65, dma_outstanding=2); repeatable");
   app.add_option("--clock-mhz", o.clock_mhz, "Fabric clock (default: the part's: 100 zynq7020, 300 zu9eg)");
-  app.add_option("--bilateral", o.bilateral, "Bilateral window, 3x3 (when all five share a chip) or 5x5")
+  app.add_option("--bilateral", o.bilateral, "Bilateral window, 3x3 (when all five share a chip) or 5x5 (--arch full / --select: default the run's)")
       ->capture_default_str();
   app.add_option("--hybrid-ports", o.hybrid_ports, "hybrid: DMAs / ports for the 256-bit element (2 or 4)")
       ->capture_default_str();
@@ -54,7 +54,7 @@ void add_fpga_command(CLI::App& app, FpgaOptions& o) {
   app.add_flag("--verify", o.verify,
                "C-simulate each architecture on --synthetic or --dataset frames against the per-kernel hw schedule");
   app.add_option("--json", o.json, "Write the figures as JSON");
-  app.add_option("--gantt", o.gantt, "Draw the schedule of the first three frames as a PNG (one --arch)");
+  app.add_option("--gantt", o.gantt, "Draw the schedule of the first three frames as a PNG (one --arch; --arch full: one whole frame, one --part)");
   app.add_option("--markdown", o.markdown, "Write the model-vs-thesis tables as Markdown (docs/fpga_results.md)");
 }
 

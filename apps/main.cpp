@@ -61,7 +61,8 @@ int main(int argc, char** argv) {
 
   FpgaOptions fpga;
   CLI::App* fpga_cmd = app.add_subcommand(
-      "fpga", "The chapter-5 architectures on a timed SoC model: II, latency, FPS, bottleneck (--verify: C-simulated)");
+      "fpga", "The FPGA system on a timed SoC model: the chapter-5 architectures (II, latency, FPS; --verify: "
+             "C-simulated), the whole frame (--arch full), the offload choice (--select), resources (--resources)");
   add_fpga_command(*fpga_cmd, fpga);
 
   try {
