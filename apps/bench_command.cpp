@@ -7,6 +7,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "auto_init.hpp"
 #include "cli_common.hpp"
 #include "commands.hpp"
 #include "hlsfusion/pipeline.hpp"
@@ -21,6 +22,8 @@ void add_bench_command(CLI::App& app, BenchOptions& o) {
   app.add_option("--volume-resolution", o.volume_resolution, "Voxels per volume side")->capture_default_str();
   app.add_option("--tracking-rate", o.tracking_rate, "Track every Nth frame")->capture_default_str();
   app.add_option("--integration-rate", o.integration_rate, "Integrate every Nth frame")->capture_default_str();
+  app.add_option("--volume-size", o.volume_size, "Volume side in metres (default 8)");
+  app.add_option("--init-pose", o.init_pose, "Camera start as fractions x,y,z of the volume size, or auto");
   app.add_option("--schedules", o.schedules, "Schedules to compare, the first is the baseline")->capture_default_str();
   app.add_option("--json", o.json, "Also write the numbers as JSON (docs/RESULTS.md)");
 }
@@ -77,6 +80,11 @@ int bench_command(const BenchOptions& o) {
   Config cfg;
   apply_dataset(cfg, info);
   if (info.suggested_init_pose) cfg.init_pose = *info.suggested_init_pose;
+  if (o.volume_size != 0) cfg.volume_size_m = o.volume_size;
+  if (!o.init_pose.empty() && o.init_pose != "auto") {
+    const auto v = parse_numbers(o.init_pose, 3, "--init-pose");
+    cfg.init_pose = {v[0], v[1], v[2]};
+  }
   cfg.compute_ratio = o.ratio;
   cfg.volume_resolution = o.volume_resolution;
   cfg.tracking_rate = o.tracking_rate;
@@ -89,6 +97,8 @@ int bench_command(const BenchOptions& o) {
   std::fprintf(stderr, "bench: loading %zu frames of %s\n", n, info.path.c_str());
   std::vector<DepthFrame> frames;
   for (size_t i = 0; i < n; ++i) frames.push_back(data->frame(i));
+  if (o.init_pose == "auto" && !auto_init_fractions(frames.front(), cfg, cfg.init_pose))
+    throw InputError("--init-pose auto: the first frame has no valid depth");
   const double frames_mib = rss_mib();
 
   std::vector<std::string> names;

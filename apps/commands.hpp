@@ -18,6 +18,9 @@ struct SourceOptions {
   bool no_noise = false;
   uint64_t seed = 42;
   std::string trajectory;   ///< synthetic camera path
+  std::string scene = "living_room";  ///< synthetic room layout
+  std::string path;         ///< synthetic generated camera path family (empty: --trajectory)
+  long long path_frames = 300;
 };
 void add_source_options(CLI::App& app, SourceOptions& o, bool synthetic_only = false);
 
@@ -55,6 +58,7 @@ struct EvalOptions {
   std::string estimate, groundtruth, json;
   double max_dt = 0.02;
   std::string mesh;          ///< PLY to score against the synthetic scene
+  std::string scene = "living_room";  ///< its layout
 };
 void add_eval_command(CLI::App& app, EvalOptions& o);
 int eval_command(const EvalOptions& o);
@@ -71,6 +75,8 @@ struct BenchOptions {
   SourceOptions source;
   long long frames = 60;
   int ratio = 2, volume_resolution = 256, tracking_rate = 1, integration_rate = 1;
+  float volume_size = 0;  ///< metres; 0: the default (8 m)
+  std::string init_pose;  ///< fractions "x,y,z" or "auto"; empty: the dataset's suggestion
   std::string schedules = "ref,fast";
   std::string json;
 };

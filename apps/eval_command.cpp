@@ -18,6 +18,7 @@ void add_eval_command(CLI::App& app, EvalOptions& o) {
   app.add_option("--groundtruth", o.groundtruth, "Ground-truth trajectory (TUM format)")->required();
   app.add_option("--max-dt", o.max_dt, "Largest timestamp difference for a match, seconds")->capture_default_str();
   app.add_option("--json", o.json, "Also write the numbers as JSON");
+  app.add_option("--scene", o.scene, "Synthetic room layout --mesh is scored against (living_room, office)")->capture_default_str();
   app.add_option("--mesh", o.mesh,
                  "Score this mesh (PLY, in the estimate's frame, e.g. a run's mesh.ply) against the synthetic scene; "
                  "the ground truth must be the synthetic sequence's");
@@ -46,7 +47,7 @@ int eval_command(const EvalOptions& o) {
     const auto& [ie, ig] = matches.front();
     const Eigen::Matrix4d to_scene = gt[ig].pose * est[ie].pose.inverse();
     const eval::Mesh mesh = eval::transformed(io::read_ply_vertices(o.mesh), to_scene);
-    const io::SyntheticScene scene;
+    const io::SyntheticScene scene(io::parse_scene_layout(o.scene));
     const eval::ReconstructionError e = eval::reconstruction_error(
         mesh, [&](const Eigen::Vector3f& q) { return scene.sdf(q); }, scene.sample_surface(100000));
     std::printf("mesh vertices   %zu\nrecon mean |sdf| %.6f m\nrecon p95 |sdf| %.6f m\ncompleteness    %.2f %% (< %.2f m)\n",

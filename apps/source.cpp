@@ -16,6 +16,9 @@ void add_source_options(CLI::App& app, SourceOptions& o, bool synthetic_only) {
   app.add_flag("--no-noise", o.no_noise, "Synthetic: exact depth, no sensor noise model");
   app.add_option("--seed", o.seed, "Synthetic: noise seed")->capture_default_str();
   app.add_option("--trajectory", o.trajectory, "Synthetic: camera path (TUM format; default: ../shared/data/icl_nuim_lr2.gt.freiburg)");
+  app.add_option("--scene", o.scene, "Synthetic: room layout (living_room, office)")->capture_default_str();
+  app.add_option("--path", o.path, "Synthetic: a generated camera path instead of --trajectory (across, closeup, grazing)");
+  app.add_option("--path-frames", o.path_frames, "Synthetic: poses of a generated --path")->capture_default_str();
 }
 
 std::unique_ptr<io::Dataset> open_source(const SourceOptions& o) {
@@ -30,7 +33,15 @@ std::unique_ptr<io::Dataset> open_source(const SourceOptions& o) {
   }
   if (o.synthetic) {
     io::SyntheticOptions so;
-    so.trajectory_path = o.trajectory.empty() ? io::default_trajectory_path() : o.trajectory;
+    so.scene = io::parse_scene_layout(o.scene);
+    if (!o.path.empty()) {
+      if (!o.trajectory.empty()) throw UsageError("give at most one of --trajectory and --path");
+      if (o.path_frames <= 0) throw UsageError("--path-frames must be positive");
+      so.path = o.path;
+      so.path_frames = static_cast<size_t>(o.path_frames);
+    } else {
+      so.trajectory_path = o.trajectory.empty() ? io::default_trajectory_path() : o.trajectory;
+    }
     so.noise.enabled = !o.no_noise;
     so.noise.seed = o.seed;
     if (camera) so.camera = *camera;

@@ -79,7 +79,22 @@ Primitive axis_box(const Eigen::Vector3f& lo, const Eigen::Vector3f& hi) {
 
 }  // namespace
 
-SyntheticScene::SyntheticScene() : impl_(std::make_unique<Impl>()) { synth::build_living_room(*impl_); }
+const char* scene_layout_name(SceneLayout layout) {
+  return layout == SceneLayout::office ? "office" : "living_room";
+}
+
+SceneLayout parse_scene_layout(const std::string& name) {
+  if (name == "living_room") return SceneLayout::living_room;
+  if (name == "office") return SceneLayout::office;
+  throw InputError("unknown synthetic scene '" + name + "' (choices: living_room, office)");
+}
+
+SyntheticScene::SyntheticScene(SceneLayout layout) : impl_(std::make_unique<Impl>()), layout_(layout) {
+  if (layout == SceneLayout::office) synth::build_office(*impl_);
+  else synth::build_living_room(*impl_);
+}
+
+Eigen::AlignedBox3f SyntheticScene::room_box() const { return Eigen::AlignedBox3f(impl_->room.lo, impl_->room.hi); }
 SyntheticScene::~SyntheticScene() = default;
 
 float SyntheticScene::sdf(const Eigen::Vector3f& p_world) const { return impl_->sdf(p_world); }

@@ -82,8 +82,9 @@ struct SyntheticScene::Impl {
 };
 
 namespace synth {
-/// Fills the scene with the living room described in docs/synthetic.md.
+/// Fill the scene with the living room / the office described in docs/synthetic.md.
 void build_living_room(SyntheticScene::Impl& scene);
+void build_office(SyntheticScene::Impl& scene);
 }  // namespace synth
 
 }  // namespace hf::io

@@ -1,7 +1,9 @@
-// The living room the synthetic dataset renders, built around the ICL-NUIM living-room-2
-// trajectory (camera x in [-1.02, 0.86], y in [-0.39, 0.01], z in [-2.27, 0.41]; y points down).
-// Furniture stands along the walls, low objects fill the middle, so the camera stays more than
-// 0.5 m from every surface while each view contains structure at several depths (docs/synthetic.md).
+// The rooms the synthetic dataset renders. The living room is built around the ICL-NUIM
+// living-room-2 trajectory (camera x in [-1.02, 0.86], y in [-0.39, 0.01], z in [-2.27, 0.41];
+// y points down): furniture stands along the walls, low objects fill the middle, so the camera
+// stays more than 0.5 m from every surface while each view contains structure at several depths.
+// The office is a second, larger layout for the generated camera paths (camera_paths.cpp), which
+// keep clear of what stands along its walls (docs/synthetic.md).
 #include <cmath>
 
 #include "io/synthetic/scene_impl.hpp"
@@ -109,7 +111,125 @@ void chair(Builder& b) {
   b.box({0.0f, up(0.84f), -(s / 2 - leg / 2) - 0.01f}, {s, 0.18f, 0.025f}, 0.0f, -8.0f);
 }
 
+/// An office chair in its own frame (the sitter faces local +z): a five-legged base as a disc, a
+/// gas column, the seat and a backrest on a bar.
+void office_chair(Builder& b) {
+  b.post(0, 0, 0.3f, 0.03f, 0.07f);
+  b.post(0, 0, 0.03f, 0.07f, 0.45f);
+  b.slab(-0.24f, 0.24f, 0.45f, 0.52f, -0.23f, 0.23f);
+  b.slab(-0.03f, 0.03f, 0.52f, 0.62f, -0.27f, -0.21f);
+  b.box({0.0f, up(0.85f), -0.25f}, {0.44f, 0.45f, 0.05f}, 0.0f, -6.0f);
+}
+
+/// A desk in its own frame, the user's side at local +z: top, two panel legs, a modesty panel and
+/// a monitor on a stand at the back edge.
+void desk(Builder& b) {
+  const float hx = 0.7f, hz = 0.35f, top = 0.75f;
+  b.slab(-hx, hx, top - 0.03f, top, -hz, hz);
+  for (float x : {-hx + 0.015f, hx - 0.015f}) b.slab(x - 0.015f, x + 0.015f, 0.0f, top - 0.03f, -hz + 0.03f, hz - 0.03f);
+  b.slab(-hx + 0.03f, hx - 0.03f, 0.3f, top - 0.03f, -hz + 0.02f, -hz + 0.04f);
+  b.slab(-0.12f, 0.12f, top, top + 0.015f, -hz + 0.05f, -hz + 0.2f);
+  b.post(0.0f, -hz + 0.12f, 0.02f, top + 0.015f, top + 0.2f);
+  b.box({0.0f, up(top + 0.34f), -hz + 0.1f}, {0.56f, 0.34f, 0.025f}, 0.0f, -4.0f);
+  b.slab(-0.22f, 0.22f, top, top + 0.02f, 0.02f, 0.17f);  // keyboard
+}
+
 }  // namespace
+
+void build_office(SyntheticScene::Impl& s) {
+  constexpr float kX = 3.3f, kBack = -2.5f, kFront = 2.7f, kCeiling = kFloorY - 2.75f;
+  s.room.lo = {-kX, kCeiling, kBack};
+  s.room.hi = {kX, kFloorY, kFront};
+  Builder b(s);
+  b.object("room (floor, ceiling, walls)");
+
+  // Left wall: two window recesses with sills, a radiator under each.
+  for (float z0 : {-1.9f, 0.5f}) {
+    b.object("window");
+    b.recess({-kX - 0.25f, up(2.2f), z0}, {-kX + 0.01f, up(0.9f), z0 + 1.2f});
+    b.slab(-kX - 0.25f, -kX + 0.1f, 0.86f, 0.9f, z0 - 0.05f, z0 + 1.25f);
+    b.slab(-kX - 0.25f, -kX - 0.2f, 0.9f, 2.2f, z0 + 0.58f, z0 + 0.62f);
+    b.object("radiator");
+    b.slab(-kX, -kX + 0.1f, 0.2f, 0.7f, z0 + 0.1f, z0 + 1.1f);
+  }
+
+  b.object("door");
+  b.recess({1.9f, up(2.1f), kFront - 0.01f}, {2.85f, kFloorY, kFront + 0.12f});
+  b.slab(1.82f, 1.9f, 0.0f, 2.18f, kFront - 0.02f, kFront);
+  b.slab(2.85f, 2.93f, 0.0f, 2.18f, kFront - 0.02f, kFront);
+  b.slab(1.82f, 2.93f, 2.1f, 2.18f, kFront - 0.02f, kFront);
+
+  // Right wall: a cork board, a framed whiteboard with a marker tray, a bookcase.
+  b.object("notice board");
+  b.slab(kX - 0.015f, kX, 1.0f, 1.6f, -2.3f, -1.8f);
+  b.object("whiteboard");
+  b.slab(kX - 0.012f, kX, 0.95f, 2.05f, -1.55f, 0.35f);
+  b.slab(kX - 0.03f, kX, 0.9f, 0.95f, -1.6f, 0.4f);
+  b.slab(kX - 0.03f, kX, 2.05f, 2.1f, -1.6f, 0.4f);
+  b.slab(kX - 0.03f, kX, 0.95f, 2.05f, -1.6f, -1.55f);
+  b.slab(kX - 0.03f, kX, 0.95f, 2.05f, 0.35f, 0.4f);
+  b.slab(kX - 0.08f, kX - 0.03f, 0.92f, 0.95f, -0.9f, -0.2f);
+  b.object("bookcase");
+  const float bx0 = kX - 0.35f, bz0 = 0.8f, bz1 = 2.2f;
+  b.slab(bx0, kX, 0.0f, 2.0f, bz0, bz0 + 0.02f);
+  b.slab(bx0, kX, 0.0f, 2.0f, bz1 - 0.02f, bz1);
+  b.slab(bx0, kX, 1.98f, 2.0f, bz0, bz1);
+  for (float h : {0.08f, 0.45f, 0.85f, 1.25f, 1.62f}) b.slab(bx0, kX, h - 0.02f, h, bz0, bz1);
+  // Binders and boxes: (shelf height, z centre, width, height, tilt about x).
+  const float items[][5] = {{0.45f, 0.95f, 0.08f, 0.3f, 0},  {0.45f, 1.05f, 0.08f, 0.3f, 0},
+                            {0.45f, 1.3f, 0.3f, 0.25f, 0},   {0.85f, 1.9f, 0.08f, 0.32f, 12.0f},
+                            {0.85f, 2.0f, 0.08f, 0.32f, 0},  {1.25f, 1.1f, 0.4f, 0.2f, 0},
+                            {1.62f, 1.6f, 0.08f, 0.28f, 0},  {1.62f, 1.7f, 0.08f, 0.28f, -10.0f}};
+  for (const auto& k : items) b.box({kX - 0.16f, up(k[0] + 0.5f * k[3]), k[1]}, {0.26f, k[3], k[2]}, 0.0f, k[4]);
+
+  // Back wall: low filing cabinets with a printer, a kitchenette with upper cabinets.
+  b.object("filing cabinets");
+  b.slab(-3.0f, -2.5f, 0.0f, 1.0f, kBack, kBack + 0.45f);
+  b.slab(-2.45f, -1.95f, 0.0f, 0.72f, kBack, kBack + 0.45f);
+  b.slab(-1.9f, -1.4f, 0.0f, 1.0f, kBack, kBack + 0.45f);
+  b.box({-2.2f, up(0.9f), kBack + 0.25f}, {0.45f, 0.36f, 0.38f}, 8.0f);
+  b.object("kitchenette");
+  b.slab(-0.9f, 1.1f, 0.1f, 0.9f, kBack, kBack + 0.6f);
+  b.slab(-0.9f, 1.1f, 0.0f, 0.1f, kBack, kBack + 0.52f);
+  b.slab(-0.9f, 1.1f, 1.5f, 2.2f, kBack, kBack + 0.35f);
+  b.box({0.6f, up(1.05f), kBack + 0.25f}, {0.5f, 0.3f, 0.36f});
+  b.post(-0.4f, kBack + 0.3f, 0.08f, 0.9f, 1.15f);
+
+  b.object("column");
+  b.slab(0.975f, 1.425f, 0.0f, 2.75f, 0.375f, 0.825f);
+
+  // Two desks back to back in the middle, monitors facing their users, chairs pulled up; a round
+  // meeting table towards the front.
+  b.object("desk (back)", {-0.4f, 0.0f, -0.35f}, 180.0f);
+  desk(b);
+  b.object("desk (front)", {-0.4f, 0.0f, 0.35f});
+  desk(b);
+  b.object("chair (back)", {-0.3f, 0.0f, -1.05f}, 10.0f);
+  office_chair(b);
+  b.object("chair (front)", {-0.5f, 0.0f, 1.05f}, 190.0f);
+  office_chair(b);
+  b.object("meeting table", {-0.2f, 0.0f, 1.95f});
+  b.post(0, 0, 0.25f, 0.0f, 0.03f);
+  b.post(0, 0, 0.04f, 0.03f, 0.7f);
+  b.post(0, 0, 0.5f, 0.7f, 0.73f);
+  b.object("chair (meeting)", {0.45f, 0.0f, 2.25f}, -120.0f);
+  office_chair(b);
+  b.object("waste bin");
+  b.post(0.55f, -1.3f, 0.15f, 0.0f, 0.35f);
+
+  b.object("lounge bench");
+  b.slab(-3.2f, -1.8f, 0.0f, 0.42f, kFront - 0.6f, kFront);
+  b.slab(-3.2f, -1.8f, 0.42f, 0.85f, kFront - 0.15f, kFront);
+  b.object("potted plant");
+  b.post(-1.4f, kFront - 0.35f, 0.18f, 0.0f, 0.4f);
+  b.sphere({-1.4f, up(0.75f), kFront - 0.35f}, 0.3f);
+  b.sphere({-1.5f, up(1.08f), kFront - 0.3f}, 0.18f);
+
+  b.object("ceiling lights");
+  for (float z : {-0.6f, 1.2f}) b.slab(-1.0f, 0.2f, 2.69f, 2.75f, z - 0.15f, z + 0.15f);
+  b.object("ceiling duct");
+  b.slab(-kX, kX, 2.45f, 2.75f, 2.0f, 2.4f);
+}
 
 void build_living_room(SyntheticScene::Impl& s) {
   s.room.lo = {-kWallX, kCeilingY, kBackZ};

@@ -53,17 +53,37 @@ std::string default_trajectory_path() {
   return synth::find_in_dirs("data/icl_nuim_lr2.gt.freiburg", synth::shared_dir_candidates());
 }
 
-SyntheticDataset::SyntheticDataset(SyntheticOptions opts) : opts_(std::move(opts)) {
-  if (opts_.trajectory_path.empty()) opts_.trajectory_path = default_trajectory_path();
-  check_options(opts_, opts_.trajectory_path);
-  const Trajectory traj = read_tum_trajectory(opts_.trajectory_path);
+/// For a generated path: the camera start (fractions of an 8 m volume, the default size) that puts
+/// the centre of the room box, seen from the first pose, at the volume's centre.
+Eigen::Vector3f centred_init_pose(const SyntheticScene& scene, const Eigen::Matrix4d& first_pose) {
+  const Eigen::AlignedBox3f box = scene.room_box();
+  const Eigen::Matrix4f world_to_cam = first_pose.inverse().cast<float>();
+  Eigen::AlignedBox3f seen;
+  for (int c = 0; c < 8; ++c) {
+    const Eigen::Vector3f corner = box.corner(static_cast<Eigen::AlignedBox3f::CornerType>(c));
+    seen.extend((world_to_cam * corner.homogeneous()).head<3>());
+  }
+  constexpr float kVolume = 8.0f;
+  return (Eigen::Vector3f::Constant(0.5f) - seen.center() / kVolume).cwiseMax(0.05f).cwiseMin(0.95f);
+}
+
+SyntheticDataset::SyntheticDataset(SyntheticOptions opts) : opts_(std::move(opts)), scene_(opts_.scene) {
+  const bool generated = !opts_.path.empty();
+  if (!generated && opts_.trajectory_path.empty()) opts_.trajectory_path = default_trajectory_path();
+  const std::string where =
+      generated ? std::string("synthetic ") + scene_layout_name(opts_.scene) + " path " + opts_.path : opts_.trajectory_path;
+  check_options(opts_, where);
+  if (generated && opts_.path_frames == 0) throw InputError(where + ": a generated path needs at least one frame");
+  const Trajectory traj = generated ? camera_path(opts_.path, scene_, opts_.path_frames, opts_.fps)
+                                    : read_tum_trajectory(opts_.trajectory_path);
   info_.kind = "synthetic";
-  info_.path = opts_.trajectory_path;
+  info_.path = where;
   info_.width = opts_.width;
   info_.height = opts_.height;
   info_.camera = opts_.camera;
   info_.units_per_metre = synth::kSyntheticUnitsPerMetre;
-  info_.suggested_init_pose = kSuggestedInitPose;
+  info_.suggested_init_pose =
+      generated ? centred_init_pose(scene_, traj.front().pose) : kSuggestedInitPose;
   info_.ground_truth.reserve(traj.size());
   for (size_t i = 0; i < traj.size(); ++i) {
     TimedPose p = traj[i];
