@@ -17,6 +17,18 @@ const float kFx = 120.0f, kFy = 120.0f, kCx = 79.5f, kCy = 59.5f;
 
 /// Vertex and normal of the plane n . p = d seen through pixel (x, y) of a camera at `origin`
 /// (identity rotation); the normal faces the camera. Every 17th pixel is a hole.
+/// The model maps in float, as the reference chain reads them.
+struct FloatModel {
+  const std::vector<hf::hw::TrackInWord>& maps;
+  bool lookup(int px, int py, hf::Vec3f& v, hf::Vec3f& n) const {
+    const hf::hw::TrackInWord& m = maps[py * kCols + px];
+    if (m.normal.x == hf::hw::kTrackInvalidNormal) return false;
+    v = m.vertex;
+    n = m.normal;
+    return true;
+  }
+};
+
 hf::hw::TrackInWord pixel(int x, int y, const float (&origin)[3]) {
   const float n[3] = {0.1f, -0.2f, -0.97467943f};  // unit
   const float d = -2.5f - (n[0] * origin[0] + n[1] * origin[1] + n[2] * origin[2]);
@@ -65,22 +77,13 @@ int main() {
     T.t[i] = pose[4 * i + 3];
     V.t[i] = view[4 * i + 3];
   }
+  const FloatModel model = {ref};
   double sum_rel = 0;
   int n = 0, inliers = 0, mismatches = 0;
   for (int i = 0; i < kRows * kCols; ++i) {
-    int code = hf::kTrackNoInput;
     float e = 0, J[6] = {0, 0, 0, 0, 0, 0};
-    if (in[i].normal.x != kTrackInvalidNormal) {
-      const hf::Vec3f pw = hf::transform(T, in[i].vertex);
-      int px, py;
-      if (!hf::track_project(V, pw, kCols, kRows, px, py)) {
-        code = hf::kTrackOutsideImage;
-      } else {
-        const TrackInWord& m = ref[py * kCols + px];
-        if (m.normal.x == kTrackInvalidNormal) code = hf::kTrackNoModel;
-        else code = hf::track_residual(pw, hf::rotate(T, in[i].normal), m.vertex, m.normal, 0.1f, 0.8f, e, J);
-      }
-    }
+    const int code = hf::track_associate(in[i].normal.x != kTrackInvalidNormal, in[i].vertex, in[i].normal, T, V,
+                                         kCols, kRows, model, 0.1f, 0.8f, e, J);
     if (code != out[i].result) {
       ++mismatches;
       continue;

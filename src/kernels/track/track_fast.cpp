@@ -47,18 +47,26 @@ TrackFrame make_frame(const Image<Vec3f>& vertex, const Image<Vec3f>& normal, co
           ref_vertex.width,  ref_vertex.height,           p.dist_threshold_m,     p.normal_threshold};
 }
 
-/// One pixel's association, the same calls in the same order as ref::track. Fills error and J
+/// The model maps by pointer, as track_associate reads them (a pixel without a normal has no data).
+struct ModelMaps {
+  const Vec3f* vertex;
+  const Vec3f* normal;
+  int width;
+  [[gnu::always_inline]] bool lookup(int px, int py, Vec3f& v, Vec3f& n) const {
+    const size_t i = static_cast<size_t>(py) * width + px;
+    n = normal[i];
+    if (!valid_normal(n)) return false;
+    v = vertex[i];
+    return true;
+  }
+};
+
+/// One pixel's association: ref's chain (track_associate) with ref's arguments. Fills error and J
 /// on an inlier only. Always inlined: as a call it costs 60 % (measured 13 vs 8 ns per pixel).
 [[gnu::always_inline]] inline int track_pixel(const TrackFrame& f, const Vec3f& v, const Vec3f& n, float& error,
                                               float (&J)[6]) {
-  if (!valid_normal(n)) return kTrackNoInput;
-  const Vec3f p_world = transform(f.T, v);
-  int px, py;
-  if (!track_project(f.view, p_world, f.ref_w, f.ref_h, px, py)) return kTrackOutsideImage;
-  const size_t i = static_cast<size_t>(py) * f.ref_w + px;
-  const Vec3f ref_n = f.ref_normal[i];
-  if (!valid_normal(ref_n)) return kTrackNoModel;
-  return track_residual(p_world, rotate(f.T, n), f.ref_vertex[i], ref_n, f.dist, f.normal_thr, error, J);
+  const ModelMaps model{f.ref_vertex, f.ref_normal, f.ref_w};
+  return track_associate(valid_normal(n), v, n, f.T, f.view, f.ref_w, f.ref_h, model, f.dist, f.normal_thr, error, J);
 }
 
 }  // namespace

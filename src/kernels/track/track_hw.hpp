@@ -68,8 +68,34 @@ track_rigid_rows:
 
 inline Vec3<track_t> track_fixed(const Vec3f& v) { return {track_t(v.x), track_t(v.y), track_t(v.z)}; }
 
-/// One pixel's association with the window: ref's decisions in ref's order, in fixed point.
-/// `centre` is the model row the window is centred on; `slot_hi` holds model row `loaded_hi`.
+/// The scratchpad as track_associate reads the model: row py sits in slot slot_hi - (loaded_hi -
+/// py) (mod 2 dy + 1) when it lies within dy of `centre`; a row outside the window is a miss
+/// (no model there, kTrackNoModel), as is a model pixel without a normal. Records whether the
+/// pixel looked the model up and whether it missed.
+template <int MAX_DY, int MAX_REF_COLS>
+struct TrackWindowModel {
+  const TrackModelPixel (*pad)[MAX_REF_COLS];
+  int centre, dy, loaded_hi, slot_hi;
+  bool looked_up, missed;
+  bool lookup(int px, int py, Vec3<track_t>& vertex, Vec3<track_t>& normal) {
+    looked_up = true;
+    if (py < centre - dy || py > centre + dy) {
+      missed = true;
+      return false;
+    }
+    int slot = slot_hi - (loaded_hi - py);
+    if (slot < 0) slot += 2 * dy + 1;
+    const TrackModelPixel m = pad[slot][px];
+    if (m.normal.x == track_t(kTrackInvalidNormal)) return false;
+    vertex = m.vertex;
+    normal = m.normal;
+    return true;
+  }
+};
+
+/// One pixel's association with the window: ref's chain (track_associate) in fixed point, the
+/// transform and residual in track_t, the projection in track_proj_t. `centre` is the model row
+/// the window is centred on; `slot_hi` holds model row `loaded_hi`.
 template <int MAX_DY, int MAX_REF_COLS>
 TrackWord track_pixel_hw(const TrackInWord& in, const Rigid<track_t>& T, const Rigid<track_proj_t>& view,
                          const TrackModelPixel (&pad)[2 * MAX_DY + 1][MAX_REF_COLS], const TrackHwParams& p,
@@ -84,36 +110,14 @@ track_clear_j:
     // clang-format on
     o.J[i] = 0.0f;
   }
-  lookup = false;
-  miss = false;
-  if (in.normal.x == kTrackInvalidNormal) {
-    o.result = kTrackNoInput;
-    return o;
-  }
-  const Vec3<track_t> p_world = transform(T, track_fixed(in.vertex));
-  const Vec3<track_proj_t> p_proj = {track_proj_t(p_world.x), track_proj_t(p_world.y), track_proj_t(p_world.z)};
-  int px = 0, py = 0;
-  if (!track_project(view, p_proj, p.ref_cols, p.ref_rows, px, py)) {
-    o.result = kTrackOutsideImage;
-    return o;
-  }
-  lookup = true;
-  if (py < centre - p.dy || py > centre + p.dy) {
-    miss = true;
-    o.result = kTrackNoModel;
-    return o;
-  }
-  int slot = slot_hi - (loaded_hi - py);
-  if (slot < 0) slot += 2 * p.dy + 1;
-  const TrackModelPixel m = pad[slot][px];
-  if (m.normal.x == track_t(kTrackInvalidNormal)) {
-    o.result = kTrackNoModel;
-    return o;
-  }
+  TrackWindowModel<MAX_DY, MAX_REF_COLS> model = {pad, centre, p.dy, loaded_hi, slot_hi, false, false};
   track_t e = 0;
   track_t J[6];
-  o.result = track_residual(p_world, rotate(T, track_fixed(in.normal)), m.vertex, m.normal,
-                            track_t(p.dist_threshold_m), track_t(p.normal_threshold), e, J);
+  o.result = track_associate(in.normal.x != kTrackInvalidNormal, track_fixed(in.vertex), track_fixed(in.normal), T,
+                             view, p.ref_cols, p.ref_rows, model, track_t(p.dist_threshold_m),
+                             track_t(p.normal_threshold), e, J);
+  lookup = model.looked_up;
+  miss = model.missed;
   if (o.result == kTrackInlier) {
     o.error = e.to_float();
   track_out_j:

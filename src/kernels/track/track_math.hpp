@@ -1,6 +1,8 @@
 #pragma once
 // Projective data association and point-to-plane ICP residuals (Newcombe 2011 sec. 3.5,
-// SLAMBench trackKernel, SPEC track).
+// SLAMBench trackKernel, SPEC track). track_associate is the whole per-pixel chain every schedule
+// runs (ref, fast and the synthesizable hw design), templated on the scalars and on how the
+// model maps are read, as raycast's march is templated on its sample fetch.
 #include "hlsfusion/vec.hpp"
 
 namespace hf {
@@ -47,6 +49,28 @@ inline int track_residual(const Vec3<T>& p_world, const Vec3<T>& n_world, const 
   J[4] = c.y;
   J[5] = c.z;
   return kTrackInlier;
+}
+
+/// One pixel's projective association and residual, SLAMBench trackKernel's chain: no input
+/// (`input_valid` false: the pixel has no normal) -> -1; p = T v, projected by `view` into the
+/// ref_w x ref_h model image (track_project, in the scalar P) -> -2 outside; the model pixel
+/// read by `model.lookup(px, py, ref_vertex, ref_normal)`, false where the model has nothing
+/// there -> -3; else track_residual's code (-4, -5, or 1 with error and J filled). T is the
+/// scalar of the transform and the residual; the model accessor decides storage, windows and
+/// conversions (ref and fast read images; the hw design reads its scratchpad and may miss).
+template <class T, class P, class Model>
+inline int track_associate(bool input_valid, const Vec3<T>& vertex, const Vec3<T>& normal, const Rigid<T>& pose,
+                           const Rigid<P>& view, int ref_w, int ref_h, Model& model, T dist_threshold,
+                           T normal_threshold, T& error, T (&J)[6]) {
+  if (!input_valid) return kTrackNoInput;
+  const Vec3<T> p_world = transform(pose, vertex);
+  const Vec3<P> p_proj = {P(p_world.x), P(p_world.y), P(p_world.z)};
+  int px = 0, py = 0;
+  if (!track_project(view, p_proj, ref_w, ref_h, px, py)) return kTrackOutsideImage;
+  Vec3<T> ref_vertex, ref_normal;
+  if (!model.lookup(px, py, ref_vertex, ref_normal)) return kTrackNoModel;
+  return track_residual(p_world, rotate(pose, normal), ref_vertex, ref_normal, dist_threshold, normal_threshold,
+                        error, J);
 }
 
 }  // namespace hf
