@@ -22,6 +22,7 @@
 #include "kernels/fast.hpp"
 #include "kernels/raycast/raycast_math.hpp"
 #include "kernels/ref.hpp"
+#include "kernels/simd_dispatch.hpp"
 #include "support/compare.hpp"
 #include "support/depth_sequence.hpp"
 #include "support/synthetic_fixture.hpp"
@@ -133,6 +134,25 @@ TEST(VolumeFast, IntegrateMatchesRefVoxelForVoxelOverFrames) {
   // fast::integrate kept the empty-space cache of a fresh volume valid and complete.
   EXPECT_TRUE(by_fast.occupancy.masks_valid);
   EXPECT_EQ(unmarked_voxels(by_fast), 0u);
+}
+
+// The fast schedule's AVX2 row kernels (run-time dispatch, kernels/simd_dispatch.hpp) and its
+// SSE / scalar paths give the same voxels bit for bit: one binary, identical results on
+// x86-64-v2 and v3 machines. (The test above runs whichever path this CPU takes.)
+TEST(VolumeFast, IntegrateSameOnEverySimdPath) {
+  if (!fast::cpu_has_avx2()) GTEST_SKIP() << "this CPU has no AVX2: only the SSE path runs";
+  const DepthSequence& seq = sequence();
+  Volume with_avx2(kRes, kSize), without(kRes, kSize);
+  for (int i = 0; i < kFrames; ++i) {
+    fast::set_avx2_allowed(true);
+    fast::integrate(with_avx2, seq.depth[i], seq.K, seq.pose[i], {});
+    fast::set_avx2_allowed(false);
+    fast::integrate(without, seq.depth[i], seq.K, seq.pose[i], {});
+    fast::set_avx2_allowed(true);
+    EXPECT_EQ(voxel_differences(with_avx2, without), 0u) << "after frame " << i * kFrameStride;
+    EXPECT_EQ(with_avx2.occupancy.voxel_masks, without.occupancy.voxel_masks) << "after frame " << i * kFrameStride;
+  }
+  EXPECT_EQ(voxel_differences(with_avx2, ref_volume()), 0u) << "against ref";
 }
 
 TEST(VolumeFast, RaycastMatchesRefFromTrackedAndFreshPoses) {

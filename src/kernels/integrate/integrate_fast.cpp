@@ -12,6 +12,7 @@
 // pixel inside the image, sdf > -mu): the range is a double-precision bound widened by the
 // worst-case float error of those positions.
 #include <cmath>
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -19,6 +20,11 @@
 #include "kernels/integrate/integrate_math.hpp"
 #include "kernels/raycast/raycast_math.hpp"
 #include "kernels/input_checks.hpp"
+#include "kernels/simd_dispatch.hpp"
+
+#if HF_HAVE_AVX2_PATHS
+#include <immintrin.h>
+#endif
 
 namespace hf::fast {
 namespace {
@@ -79,24 +85,183 @@ struct Frustum {
   }
 };
 
-/// Per-thread buffers for one row of voxels, sized once per resolution.
-struct RowScratch {
+/// Per-thread buffers for a block of kRows rows of voxels, sized once per resolution; row r of
+/// the block is at offset r * n (positions, pixels) or r * (n + 1) (spans).
+struct BlockScratch {
   std::vector<float> px, py, pz;  // camera-frame position of voxel x of the current slice (SoA)
   std::vector<int> iu, iv;        // its pixel, iu = -1 when it fails ref's pixel tests
   std::vector<Span> span;         // x range to visit in slice z
   std::vector<Span> needed;       // hull of span[z..n): positions that must still be advanced
-  void size_for(int n) {
-    if (static_cast<int>(px.size()) != n) {
-      px.assign(n, 0);
-      py.assign(n, 0);
-      pz.assign(n, 0);
-      iu.assign(n, -1);
-      iv.assign(n, 0);
-      span.assign(n, Span{});
-      needed.assign(n + 1, Span{});
+  int n = 0;
+  void size_for(int res) {
+    if (n != res) {
+      n = res;
+      const size_t cells = static_cast<size_t>(kRows) * res, spans = static_cast<size_t>(kRows) * (res + 1);
+      px.assign(cells, 0);
+      py.assign(cells, 0);
+      pz.assign(cells, 0);
+      iu.assign(cells, -1);
+      iv.assign(cells, 0);
+      span.assign(spans, Span{});
+      needed.assign(spans, Span{});
     }
   }
 };
+
+/// ref's pc = pc + dz over [lo, hi) of one row's positions.
+void advance(float* px, float* py, float* pz, int lo, int hi, const Vec3f& dz) {
+#pragma omp simd
+  for (int x = lo; x < hi; ++x) {
+    const Vec3f pc = Vec3f{px[x], py[x], pz[x]} + dz;
+    px[x] = pc.x, py[x] = pc.y, pz[x] = pc.z;
+  }
+}
+
+#if HF_HAVE_AVX2_PATHS
+/// advance with AVX2: the same three additions per voxel, eight voxels per instruction.
+HF_TARGET_AVX2 void advance_avx2(float* px, float* py, float* pz, int lo, int hi, const Vec3f& dz) {
+  const __m256 ax = _mm256_set1_ps(dz.x), ay = _mm256_set1_ps(dz.y), az = _mm256_set1_ps(dz.z);
+  int x = lo;
+  for (; x + 8 <= hi; x += 8) {
+    _mm256_storeu_ps(px + x, _mm256_add_ps(_mm256_loadu_ps(px + x), ax));
+    _mm256_storeu_ps(py + x, _mm256_add_ps(_mm256_loadu_ps(py + x), ay));
+    _mm256_storeu_ps(pz + x, _mm256_add_ps(_mm256_loadu_ps(pz + x), az));
+  }
+  advance(px, py, pz, x, hi, dz);
+}
+#endif
+
+/// What one row of voxels needs besides its positions: the camera, the depth image, the limits.
+struct RowConsts {
+  float fx, fy, cx, cy, max_u, max_v, mu, max_w;
+  const float* depth;
+  int depth_width;
+};
+
+/// Records a voxel's new tsdf in the raycast's empty-space cache (one writer per sub-brick).
+inline void mark_occupied(uint8_t* mask_row, const Voxel& v, int x, int y, int z) {
+  if (mask_row && v.tsdf < kSkipTsdfPacked)
+    mask_row[x >> kSubShift] |= static_cast<uint8_t>(brick_subset_bits(x, y, z, kSubShift));
+}
+
+/// ref's tests and update for voxels [lo, hi) of one (y, z) row, scalar: the pixel of each
+/// position in a vectorised pass, then the depth lookup and update of those inside the image.
+void update_row(Voxel* row, const float* px, const float* py, const float* pz, int* iu, int* iv, int lo, int hi,
+                const RowConsts& c, uint8_t* mask_row, int y, int z) {
+  const float max_u = c.max_u, max_v = c.max_v;
+#pragma omp simd
+  for (int x = lo; x < hi; ++x) {
+    const Vec3f pc{px[x], py[x], pz[x]};
+    float u, v;
+    integrate_pixel(c.fx, c.fy, c.cx, c.cy, pc, u, v);
+    const bool in = !(pc.z < 0.0001f) & (u >= 0) & (u <= max_u) & (v >= 0) & (v <= max_v);
+    // Truncate clamped copies (always in range: nothing to speculate), keep them if in.
+    const float uc = u > 0 ? (u < max_u ? u : max_u) : 0, vc = v > 0 ? (v < max_v ? v : max_v) : 0;
+    iu[x] = in ? static_cast<int>(uc) : -1;
+    iv[x] = static_cast<int>(vc);
+  }
+  for (int x = lo; x < hi; ++x) {
+    if (iu[x] < 0) continue;
+    const float d = c.depth[static_cast<size_t>(iv[x]) * c.depth_width + iu[x]];
+    if (d == 0 || integrate_far_behind(d, pz[x], c.mu)) continue;  // ref would not update it
+    Voxel& vox = row[x];
+    float tsdf = vox.tsdf_float(), w = vox.weight;
+    if (integrate_voxel(tsdf, w, integrate_sdf(d, Vec3f{px[x], py[x], pz[x]}), c.mu, c.max_w)) {
+      vox.tsdf = Voxel::pack(tsdf);
+      vox.weight = static_cast<int16_t>(w);
+      mark_occupied(mask_row, vox, x, y, z);
+    }
+  }
+}
+
+#if HF_HAVE_AVX2_PATHS
+static_assert(sizeof(Voxel) == 4 && offsetof(Voxel, tsdf) == 0 && offsetof(Voxel, weight) == 2,
+              "the AVX2 row reads a voxel as one 32-bit lane: tsdf low, weight high");
+
+/// update_row over [lo, lo + 8k), eight voxels per step with AVX2: every lane runs ref's
+/// operations on ref's operands in ref's order (integrate_pixel, the pixel tests, the depth
+/// gather, integrate_far_behind, integrate_sdf, integrate_voxel, Voxel::pack), so each voxel
+/// gets the value update_row gives it. One shortcut, exact: a lane with fl(D - z) > mu > 0 has
+/// sdf = fl(fl(D - z) r) >= fl(D - z) (r = sqrt(1 + a^2 + b^2) >= 1, rounding is monotone), so
+/// sdf / mu > 1 and integrate_voxel's f is 1; when every candidate lane is such free space the
+/// square root and two divisions are not computed. Returns the first x left for update_row.
+HF_TARGET_AVX2 int update_row_avx2(Voxel* row, const float* px, const float* py, const float* pz, int lo, int hi,
+                                   const RowConsts& c, uint8_t* mask_row, int y, int z) {
+  const __m256 fx = _mm256_set1_ps(c.fx), fy = _mm256_set1_ps(c.fy), cx = _mm256_set1_ps(c.cx),
+               cy = _mm256_set1_ps(c.cy), half = _mm256_set1_ps(0.5f), zero = _mm256_setzero_ps(),
+               one = _mm256_set1_ps(1.0f), minus_one = _mm256_set1_ps(-1.0f), max_u = _mm256_set1_ps(c.max_u),
+               max_v = _mm256_set1_ps(c.max_v), min_z = _mm256_set1_ps(0.0001f), mu = _mm256_set1_ps(c.mu),
+               neg_mu = _mm256_set1_ps(-c.mu), max_w = _mm256_set1_ps(c.max_w),
+               inv_scale = _mm256_set1_ps(1.0f / Voxel::kScale), scale = _mm256_set1_ps(Voxel::kScale);
+  const __m256i width = _mm256_set1_epi32(c.depth_width), low16 = _mm256_set1_epi32(0xFFFF),
+                skip = _mm256_set1_epi32(kSkipTsdfPacked);
+  const bool shortcut = c.mu > 0;
+  int x = lo;
+  for (; x + 8 <= hi; x += 8) {
+    const __m256 X = _mm256_loadu_ps(px + x), Y = _mm256_loadu_ps(py + x), Z = _mm256_loadu_ps(pz + x);
+    // integrate_pixel: u = fx x / z + cx + 1/2, v likewise; then !(z < 1e-4) and u, v in range.
+    const __m256 u = _mm256_add_ps(_mm256_add_ps(_mm256_div_ps(_mm256_mul_ps(fx, X), Z), cx), half);
+    const __m256 v = _mm256_add_ps(_mm256_add_ps(_mm256_div_ps(_mm256_mul_ps(fy, Y), Z), cy), half);
+    __m256 in = _mm256_and_ps(_mm256_cmp_ps(Z, min_z, _CMP_NLT_UQ), _mm256_cmp_ps(u, zero, _CMP_GE_OQ));
+    in = _mm256_and_ps(in, _mm256_cmp_ps(u, max_u, _CMP_LE_OQ));
+    in = _mm256_and_ps(in, _mm256_cmp_ps(v, zero, _CMP_GE_OQ));
+    in = _mm256_and_ps(in, _mm256_cmp_ps(v, max_v, _CMP_LE_OQ));
+    if (_mm256_movemask_ps(in) == 0) continue;
+    // In-image lanes have u in [0, max_u]: the clamp changes nothing there and keeps the others'
+    // (unused) indices inside the image.
+    const __m256i iu = _mm256_cvttps_epi32(_mm256_min_ps(_mm256_max_ps(u, zero), max_u));
+    const __m256i iv = _mm256_cvttps_epi32(_mm256_min_ps(_mm256_max_ps(v, zero), max_v));
+    const __m256i at = _mm256_add_epi32(_mm256_mullo_epi32(iv, width), iu);
+    const __m256 d = _mm256_mask_i32gather_ps(zero, c.depth, at, in, 4);
+    // d == 0 and integrate_far_behind skip a lane (a NaN depth passes here and fails below).
+    const __m256 diff = _mm256_sub_ps(d, Z);
+    const __m256 behind =
+        _mm256_and_ps(_mm256_cmp_ps(diff, zero, _CMP_LE_OQ), _mm256_cmp_ps(diff, neg_mu, _CMP_LT_OQ));
+    const __m256 cand = _mm256_andnot_ps(behind, _mm256_and_ps(in, _mm256_cmp_ps(d, zero, _CMP_NEQ_UQ)));
+    const int cand_bits = _mm256_movemask_ps(cand);
+    if (cand_bits == 0) continue;
+    __m256 f, update;
+    if (shortcut && (_mm256_movemask_ps(_mm256_cmp_ps(diff, mu, _CMP_GT_OQ)) & cand_bits) == cand_bits) {
+      f = one;
+      update = cand;
+    } else {
+      // integrate_sdf: (D - z) sqrt(1 + (x/z)^2 + (y/z)^2); integrate_voxel: sdf > -mu, min(1, sdf / mu).
+      const __m256 inv_z = _mm256_div_ps(one, Z);
+      const __m256 a = _mm256_mul_ps(X, inv_z), b = _mm256_mul_ps(Y, inv_z);
+      const __m256 r2 = _mm256_add_ps(_mm256_add_ps(one, _mm256_mul_ps(a, a)), _mm256_mul_ps(b, b));
+      const __m256 sdf = _mm256_mul_ps(diff, _mm256_sqrt_ps(r2));
+      update = _mm256_and_ps(cand, _mm256_cmp_ps(sdf, neg_mu, _CMP_GT_OQ));
+      const __m256 q = _mm256_div_ps(sdf, mu);
+      f = _mm256_blendv_ps(q, one, _mm256_cmp_ps(q, one, _CMP_GT_OQ));
+      if (_mm256_movemask_ps(update) == 0) continue;
+    }
+    // integrate_voxel: t = clamp((w tsdf + f) / (w + 1), -1, 1), w = min(w + 1, max_w); pack.
+    Voxel* at_row = row + x;
+    const __m256i old = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(at_row));
+    const __m256 tsdf = _mm256_mul_ps(_mm256_cvtepi32_ps(_mm256_srai_epi32(_mm256_slli_epi32(old, 16), 16)), inv_scale);
+    const __m256 w = _mm256_cvtepi32_ps(_mm256_srai_epi32(old, 16));
+    __m256 t = _mm256_div_ps(_mm256_add_ps(_mm256_mul_ps(w, tsdf), f), _mm256_add_ps(w, one));
+    t = _mm256_blendv_ps(t, minus_one, _mm256_cmp_ps(t, minus_one, _CMP_LT_OQ));
+    t = _mm256_blendv_ps(t, one, _mm256_cmp_ps(t, one, _CMP_GT_OQ));
+    __m256 w1 = _mm256_add_ps(w, one);
+    w1 = _mm256_blendv_ps(w1, max_w, _mm256_cmp_ps(w1, max_w, _CMP_GT_OQ));
+    const __m256i packed = _mm256_cvttps_epi32(_mm256_mul_ps(t, scale));
+    const __m256i fresh =
+        _mm256_or_si256(_mm256_and_si256(packed, low16), _mm256_slli_epi32(_mm256_cvttps_epi32(w1), 16));
+    const __m256i upd = _mm256_castps_si256(update);
+    _mm256_storeu_si256(reinterpret_cast<__m256i*>(at_row), _mm256_blendv_epi8(old, fresh, upd));
+    if (mask_row) {
+      int marks = _mm256_movemask_ps(_mm256_castsi256_ps(_mm256_and_si256(upd, _mm256_cmpgt_epi32(skip, packed))));
+      while (marks) {
+        const int i = __builtin_ctz(marks);
+        marks &= marks - 1;
+        mask_row[(x + i) >> kSubShift] |= static_cast<uint8_t>(brick_subset_bits(x + i, y, z, kSubShift));
+      }
+    }
+  }
+  return x;
+}
+#endif
 
 }  // namespace
 
@@ -177,72 +342,69 @@ void integrate(Volume& vol, const Image<float>& depth, const Intrinsics& K, cons
   const bool track_occupancy = occ.masks_valid && occ.sub_bricks == ns &&
                                occ.voxel_masks.size() == static_cast<size_t>(ns) * ns * ns;
   uint8_t* masks = track_occupancy ? occ.voxel_masks.data() : nullptr;
-  const int dw = depth.width;
-  static thread_local RowScratch scratch;
+  const RowConsts rc{K.fx, K.fy, K.cx, K.cy, max_u, max_v, mu, max_w, dpix, depth.width};
+  const bool avx2 = use_avx2();
+  static thread_local BlockScratch scratch;
 
-  // A thread owns a block of kRows rows, so each sub-brick's mask has a single writer. Results do
-  // not depend on the thread count: every voxel is computed by itself.
+  // A thread owns a block of kRows rows, so each sub-brick's mask has a single writer, and walks
+  // it slice by slice: the block's rows of one slice are kRows KiB-sized rows side by side in
+  // memory. Results do not depend on the thread count or the order: every voxel is computed by
+  // itself, its position carried along z by ref's additions.
   const int blocks = (n + kRows - 1) / kRows;
 #pragma omp parallel for schedule(dynamic, 1)
   for (int block = 0; block < blocks; ++block) {
-    RowScratch& s = scratch;
+    BlockScratch& s = scratch;
     s.size_for(n);
-    float *px = s.px.data(), *py = s.py.data(), *pz = s.pz.data();
-    int *iu = s.iu.data(), *iv = s.iv.data();
-    for (int y = block * kRows; y < std::min(n, (block + 1) * kRows); ++y) {
-      int z_end = 0;
+    const int y0 = block * kRows, rows = std::min(n, y0 + kRows) - y0;
+    int z_end[kRows], block_end = 0;
+    for (int r = 0; r < rows; ++r) {
+      const int y = y0 + r;
+      Span* span = &s.span[static_cast<size_t>(r) * (n + 1)];
+      Span* needed = &s.needed[static_cast<size_t>(r) * (n + 1)];
+      z_end[r] = 0;
       for (int z = 0; z < n; ++z) {
-        s.span[z] = fr.row(y, z);
-        if (!s.span[z].empty()) z_end = z + 1;
+        span[z] = fr.row(y, z);
+        if (!span[z].empty()) z_end[r] = z + 1;
       }
-      if (z_end == 0) continue;
+      block_end = std::max(block_end, z_end[r]);
+      if (z_end[r] == 0) continue;
       // needed[z]: hull of span[z..z_end), the x whose position must be carried to slice z.
-      s.needed[z_end] = Span{n, 0};
-      for (int z = z_end - 1; z >= 0; --z) {
-        const Span a = s.span[z], b = s.needed[z + 1];
-        s.needed[z] = a.empty() ? b : Span{std::min(a.lo, b.lo), std::max(a.hi, b.hi)};
+      needed[z_end[r]] = Span{n, 0};
+      for (int z = z_end[r] - 1; z >= 0; --z) {
+        const Span a = span[z], b = needed[z + 1];
+        needed[z] = a.empty() ? b : Span{std::min(a.lo, b.lo), std::max(a.hi, b.hi)};
       }
-      for (int x = s.needed[0].lo; x < s.needed[0].hi; ++x) {
+      float *px = &s.px[static_cast<size_t>(r) * n], *py = &s.py[static_cast<size_t>(r) * n],
+            *pz = &s.pz[static_cast<size_t>(r) * n];
+      for (int x = needed[0].lo; x < needed[0].hi; ++x) {
         const Vec3f pc = transform(world_to_cam, Vec3f{(x + 0.5f) * vs, (y + 0.5f) * vs, 0.5f * vs});
         px[x] = pc.x, py[x] = pc.y, pz[x] = pc.z;
       }
-      for (int z = 0; z < z_end; ++z) {
+    }
+    for (int z = 0; z < block_end; ++z) {
+      for (int r = 0; r < rows; ++r) {
+        if (z >= z_end[r]) continue;
+        const int y = y0 + r;
+        const Span sp = s.span[static_cast<size_t>(r) * (n + 1) + z];
+        const Span nd = s.needed[static_cast<size_t>(r) * (n + 1) + z + 1];
+        float *px = &s.px[static_cast<size_t>(r) * n], *py = &s.py[static_cast<size_t>(r) * n],
+              *pz = &s.pz[static_cast<size_t>(r) * n];
+        int *iu = &s.iu[static_cast<size_t>(r) * n], *iv = &s.iv[static_cast<size_t>(r) * n];
         Voxel* row = voxels + static_cast<size_t>(z) * n * n + static_cast<size_t>(y) * n;
-        const Span sp = s.span[z];
-        // ref's tests in two passes over the row: the pixel (vectorised), then the depth lookup
-        // and update of the voxels inside the image.
-#pragma omp simd
-        for (int x = sp.lo; x < sp.hi; ++x) {
-          const Vec3f pc{px[x], py[x], pz[x]};
-          float u, v;
-          integrate_pixel(K.fx, K.fy, K.cx, K.cy, pc, u, v);
-          const bool in = !(pc.z < 0.0001f) & (u >= 0) & (u <= max_u) & (v >= 0) & (v <= max_v);
-          // Truncate clamped copies (always in range: nothing to speculate), keep them if in.
-          const float uc = u > 0 ? (u < max_u ? u : max_u) : 0, vc = v > 0 ? (v < max_v ? v : max_v) : 0;
-          iu[x] = in ? static_cast<int>(uc) : -1;
-          iv[x] = static_cast<int>(vc);
-        }
         uint8_t* mask_row = masks ? masks + (static_cast<size_t>(z >> kSubShift) * ns + (y >> kSubShift)) * ns : nullptr;
-        for (int x = sp.lo; x < sp.hi; ++x) {
-          if (iu[x] < 0) continue;
-          const float d = dpix[static_cast<size_t>(iv[x]) * dw + iu[x]];
-          if (d == 0 || integrate_far_behind(d, pz[x], mu)) continue;  // ref would not update it
-          Voxel& vox = row[x];
-          float tsdf = vox.tsdf_float(), w = vox.weight;
-          if (integrate_voxel(tsdf, w, integrate_sdf(d, Vec3f{px[x], py[x], pz[x]}), mu, max_w)) {
-            vox.tsdf = Voxel::pack(tsdf);
-            vox.weight = static_cast<int16_t>(w);
-            if (mask_row && vox.tsdf < kSkipTsdfPacked)
-              mask_row[x >> kSubShift] |= static_cast<uint8_t>(brick_subset_bits(x, y, z, kSubShift));
-          }
-        }
+        int x0 = sp.lo;
+#if HF_HAVE_AVX2_PATHS
+        if (avx2) x0 = update_row_avx2(row, px, py, pz, sp.lo, sp.hi, rc, mask_row, y, z);
+#endif
+        update_row(row, px, py, pz, iu, iv, x0, sp.hi, rc, mask_row, y, z);
         // ref's pc = pc + dz, for the positions later slices still read.
-        const Span nd = s.needed[z + 1];
-#pragma omp simd
-        for (int x = nd.lo; x < nd.hi; ++x) {
-          const Vec3f pc = Vec3f{px[x], py[x], pz[x]} + dz;
-          px[x] = pc.x, py[x] = pc.y, pz[x] = pc.z;
+#if HF_HAVE_AVX2_PATHS
+        if (avx2) {
+          advance_avx2(px, py, pz, nd.lo, nd.hi, dz);
+          continue;
         }
+#endif
+        advance(px, py, pz, nd.lo, nd.hi, dz);
       }
     }
   }
