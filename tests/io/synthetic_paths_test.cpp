@@ -86,9 +86,13 @@ TEST(SyntheticPaths, FramesSeeWhatTheFamilyIsFor) {
       // Mid-path for the walls; near the start for across, whose diagonal is longest at the ends.
       const FrameDepths d = depths(ds.frame(family == "across" ? 15 : 60), 4.0f);
       const std::string what = std::string(scene_layout_name(layout)) + " " + family;
-      if (family == "across") EXPECT_GT(d.beyond, 0.15) << what << ": views across the room reach past 4 m";
-      if (family == "closeup") EXPECT_LT(d.median_m, 1.3) << what << ": a wall at about a metre";
-      if (family == "grazing") EXPECT_LT(d.median_m, 3.0) << what;
+      if (family == "across") {
+        EXPECT_GT(d.beyond, 0.15) << what << ": views across the room reach past 4 m";
+      } else if (family == "closeup") {
+        EXPECT_LT(d.median_m, 1.3) << what << ": a wall at about a metre";
+      } else if (family == "grazing") {
+        EXPECT_LT(d.median_m, 3.0) << what;
+      }
     }
   }
 }
