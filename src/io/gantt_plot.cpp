@@ -12,10 +12,10 @@
 namespace hf::io {
 namespace {
 
-constexpr Rgb8 kWhite{255, 255, 255};
-constexpr Rgb8 kGrid{230, 232, 236};
-constexpr Rgb8 kText{30, 30, 30};
-constexpr Rgb8 kFrame{90, 90, 90};
+constexpr Rgb8 kGanttWhite{255, 255, 255};
+constexpr Rgb8 kGanttGrid{230, 232, 236};
+constexpr Rgb8 kGanttText{30, 30, 30};
+constexpr Rgb8 kGanttFrame{90, 90, 90};
 constexpr Rgb8 kPalette[] = {{31, 119, 180}, {255, 127, 14}, {44, 160, 44},  {214, 39, 40},
                              {148, 103, 189}, {140, 86, 75}, {227, 119, 194}, {127, 127, 127}};
 
@@ -49,25 +49,25 @@ Image<Rgb8> plot_gantt(const std::vector<GanttBar>& bars, const std::vector<std:
   const int plot_h = std::max<int>(1, static_cast<int>(rows.size())) * row_h;
   const int height = top + plot_h + 40 + legend_h;
   width = std::max({width, left + right + 200, raster::text_width(title, 2) + 16});
-  Image<Rgb8> img(width, height, kWhite);
+  Image<Rgb8> img(width, height, kGanttWhite);
   if (!(t1 > t0)) t1 = t0 + 1;
   const double px_per_t = (width - left - right) / (t1 - t0);
   auto x_of = [&](double t) { return left + (t - t0) * px_per_t; };
 
-  raster::text(img, 8, 16, title, 2, kText);
+  raster::text(img, 8, 16, title, 2, kGanttText);
   const double step = tick_step(t1 - t0, 10);
   for (double t = std::ceil(t0 / step) * step; t <= t1 + 1e-9 * step; t += step) {
     const int x = static_cast<int>(std::lround(x_of(t)));
-    raster::fill_rect(img, x, top, x, top + plot_h, kGrid);
+    raster::fill_rect(img, x, top, x, top + plot_h, kGanttGrid);
     const std::string s = format_tick(t, step);
-    raster::text(img, x - raster::text_width(s, 1) / 2, top + plot_h + 6, s, 1, kText);
+    raster::text(img, x - raster::text_width(s, 1) / 2, top + plot_h + 6, s, 1, kGanttText);
   }
   const std::string axis = "time [" + unit + "]";
-  raster::text(img, width - right - raster::text_width(axis, 1), top + plot_h + 20, axis, 1, kText);
+  raster::text(img, width - right - raster::text_width(axis, 1), top + plot_h + 20, axis, 1, kGanttText);
   for (size_t r = 0; r < rows.size(); ++r) {
     const int y = top + static_cast<int>(r) * row_h;
-    raster::text(img, 8, y + (row_h - raster::text_height(2)) / 2, rows[r], 2, kText);
-    raster::fill_rect(img, left, y + row_h - 1, width - right, y + row_h - 1, kGrid);
+    raster::text(img, 8, y + (row_h - raster::text_height(2)) / 2, rows[r], 2, kGanttText);
+    raster::fill_rect(img, left, y + row_h - 1, width - right, y + row_h - 1, kGanttGrid);
   }
   for (const GanttBar& b : bars) {
     const size_t r = std::find(rows.begin(), rows.end(), b.row) - rows.begin();
@@ -76,15 +76,15 @@ Image<Rgb8> plot_gantt(const std::vector<GanttBar>& bars, const std::vector<std:
     const int x1 = std::max(x0, static_cast<int>(std::ceil(x_of(std::min(b.end, t1)))) - 1);
     const Rgb8 c = kPalette[((b.group % 8) + 8) % 8];
     raster::fill_rect(img, x0, y, x1, y + row_h - 9, c);
-    raster::rect(img, x0, y, x1, y + row_h - 9, kFrame);
-    if (raster::text_width(b.label, 1) + 6 < x1 - x0) raster::text(img, x0 + 4, y + 6, b.label, 1, kWhite);
+    raster::rect(img, x0, y, x1, y + row_h - 9, kGanttFrame);
+    if (raster::text_width(b.label, 1) + 6 < x1 - x0) raster::text(img, x0 + 4, y + 6, b.label, 1, kGanttWhite);
   }
-  raster::rect(img, left, top, width - right, top + plot_h, kFrame);
+  raster::rect(img, left, top, width - right, top + plot_h, kGanttFrame);
   int lx = left;
   for (size_t g = 0; g < group_names.size(); ++g) {
     const int y = top + plot_h + 36;
     raster::fill_rect(img, lx, y, lx + 14, y + 10, kPalette[g % 8]);
-    raster::text(img, lx + 20, y + 2, group_names[g], 1, kText);
+    raster::text(img, lx + 20, y + 2, group_names[g], 1, kGanttText);
     lx += 40 + raster::text_width(group_names[g], 1);
   }
   return img;

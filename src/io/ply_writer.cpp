@@ -11,13 +11,13 @@ namespace hf::io {
 namespace {
 
 // PLY binary_little_endian wants little-endian bytes whatever the host; append them explicitly.
-void put_u32(std::vector<uint8_t>& buf, uint32_t v) {
+void push_u32(std::vector<uint8_t>& buf, uint32_t v) {
   for (int k = 0; k < 4; ++k) buf.push_back(static_cast<uint8_t>(v >> (8 * k)));
 }
-void put_f32(std::vector<uint8_t>& buf, float f) {
+void push_f32(std::vector<uint8_t>& buf, float f) {
   uint32_t v;
   std::memcpy(&v, &f, 4);
-  put_u32(buf, v);
+  push_u32(buf, v);
 }
 
 }  // namespace
@@ -56,13 +56,13 @@ void write_ply(const std::string& path, const eval::Mesh& mesh) {
     buf.clear();
   };
   for (size_t i = 0; i < nv && ok; ++i) {
-    for (int k = 0; k < 3; ++k) put_f32(buf, mesh.vertices[i][k]);
-    for (int k = 0; k < 3; ++k) put_f32(buf, mesh.normals[i][k]);
+    for (int k = 0; k < 3; ++k) push_f32(buf, mesh.vertices[i][k]);
+    for (int k = 0; k < 3; ++k) push_f32(buf, mesh.normals[i][k]);
     if (buf.size() >= kBlock) flush();
   }
   for (size_t f = 0; f < mesh.triangles.size() && ok; ++f) {
     buf.push_back(3);
-    for (uint32_t id : mesh.triangles[f]) put_u32(buf, id);
+    for (uint32_t id : mesh.triangles[f]) push_u32(buf, id);
     if (buf.size() >= kBlock) flush();
   }
   flush();

@@ -18,6 +18,7 @@
 #include <optional>
 #include <vector>
 
+#include "io/file_closer.hpp"
 #include "io/png_probe.hpp"
 
 namespace hf::io {
@@ -81,13 +82,6 @@ struct WriteStructs {
   png_structp png = nullptr;
   png_infop info = nullptr;
   ~WriteStructs() { png_destroy_write_struct(&png, info ? &info : nullptr); }
-};
-
-struct FileCloser {
-  std::FILE* f = nullptr;
-  ~FileCloser() {
-    if (f) std::fclose(f);
-  }
 };
 
 std::vector<unsigned char> read_file(const std::string& path) {

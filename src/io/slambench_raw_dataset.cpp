@@ -11,8 +11,8 @@
 namespace hf::io {
 namespace {
 
-constexpr double kFrameRateHz = 30.0;  // SLAMBench replays .raw files as 30 Hz
-constexpr uint32_t kMaxSide = 8192;
+constexpr double kRawFrameRateHz = 30.0;  // SLAMBench replays .raw files as 30 Hz
+constexpr uint32_t kRawMaxSide = 8192;
 
 uint32_t le32(const unsigned char* b) {
   return static_cast<uint32_t>(b[0]) | static_cast<uint32_t>(b[1]) << 8 | static_cast<uint32_t>(b[2]) << 16 |
@@ -79,7 +79,7 @@ class SlambenchRawDataset : public Dataset {
                        std::to_string(depth_offsets_[i] - 8) + ": read error (was the file changed?)");
     }
     DepthFrame f;
-    f.timestamp_s = i / kFrameRateHz;
+    f.timestamp_s = i / kRawFrameRateHz;
     f.depth.resize(info_.width, info_.height);
     for (size_t p = 0; p < n; ++p) f.depth.data[p] = static_cast<uint16_t>(bytes_[2 * p] | bytes_[2 * p + 1] << 8);
     f.units_per_metre = info_.units_per_metre;
@@ -103,9 +103,9 @@ class SlambenchRawDataset : public Dataset {
     if (!in_.read(reinterpret_cast<char*>(b), 8)) throw InputError(at + ": read error");
     *w = le32(b);
     *h = le32(b + 4);
-    if (*w == 0 || *h == 0 || *w > kMaxSide || *h > kMaxSide) {
+    if (*w == 0 || *h == 0 || *w > kRawMaxSide || *h > kRawMaxSide) {
       throw InputError(at + ": " + what + " header says " + std::to_string(*w) + "x" + std::to_string(*h) +
-                       " px (expected 1.." + std::to_string(kMaxSide) + "); not a SLAMBench .raw file or corrupt");
+                       " px (expected 1.." + std::to_string(kRawMaxSide) + "); not a SLAMBench .raw file or corrupt");
     }
   }
 

@@ -5,19 +5,10 @@
 #include <cstdio>
 #include <cstring>
 
+#include "io/file_closer.hpp"
 #include "io/text_table.hpp"
 
 namespace hf::io {
-namespace {
-
-struct FileCloser {
-  std::FILE* f = nullptr;
-  ~FileCloser() {
-    if (f) std::fclose(f);
-  }
-};
-
-}  // namespace
 
 Trajectory read_tum_trajectory(const std::string& path) {
   Trajectory traj;

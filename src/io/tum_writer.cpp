@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <set>
 
+#include "io/file_closer.hpp"
 #include "io/png.hpp"
 #include "io/trajectory_io.hpp"
 
@@ -17,13 +18,6 @@ namespace fs = std::filesystem;
 namespace {
 
 constexpr float kTumUnitsPerMetre = 5000.0f;
-
-struct FileCloser {
-  std::FILE* f = nullptr;
-  ~FileCloser() {
-    if (f) std::fclose(f);
-  }
-};
 
 std::FILE* open_for_writing(const std::string& path) {
   std::FILE* f = std::fopen(path.c_str(), "w");

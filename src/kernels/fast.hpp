@@ -7,6 +7,11 @@
 namespace hf {
 namespace fast {
 
+/// Below this many pixels (the 80x60 pyramid level) a per-pixel kernel's work is a few
+/// microseconds, less than waking a second thread costs, so its loop stays on the calling thread
+/// (mm2m_sample, half_sample, depth2vertex, vertex2normal).
+constexpr int kPyramidMinParallelPixels = 8192;
+
 void mm2m_sample(Image<float>& out, const Image<uint16_t>& in, const Mm2mParams& p);
 void bilateral_filter(Image<float>& out, const Image<float>& in, const BilateralParams& p);
 void half_sample(Image<float>& out, const Image<float>& in, const HalfSampleParams& p);

@@ -13,6 +13,14 @@
 namespace hf {
 namespace hw {
 
+/// A rigid transform as the 3x4 row-major float array the tops take (the last row 0 0 0 1 left out).
+inline void to_array(float (&m)[12], const Rigid<float>& r) {
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) m[4 * i + j] = r.r[i][j];
+    m[4 * i + 3] = r.t[i];
+  }
+}
+
 /// Stream hygiene of one top call: construct before the call, check() after it. With our
 /// C-simulation library a stream destroyed with data left in it is recorded
 /// (hls::csim::leftover_count()); check() turns any such record made during the call into an

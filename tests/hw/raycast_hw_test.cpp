@@ -31,10 +31,10 @@ namespace {
 constexpr bool kSameFloat = kFloatExprsRoundAlike;
 
 constexpr int kW = 320, kH = 240;
-constexpr int kRes = 256;
-constexpr float kSize = 8.0f;
-constexpr int kFrames = 4;
-constexpr int kFrameStride = 8;  // frames 0, 8, 16, 24: ~0.25 m of real camera motion
+constexpr int kVolumeRes = 256;
+constexpr float kVolumeSize = 8.0f;
+constexpr int kVolumeFrames = 4;
+constexpr int kVolumeFrameStride = 8;  // frames 0, 8, 16, 24: ~0.25 m of real camera motion
 
 /// A volume integrated by ref from real frames, and the frames' poses (volume frame).
 struct RealVolume {
@@ -44,12 +44,12 @@ struct RealVolume {
 };
 
 RealVolume make_volume(bool noise) {
-  const DepthSequence seq = make_depth_sequence(noise, kFrames, kFrameStride, kSize);
+  const DepthSequence seq = make_depth_sequence(noise, kVolumeFrames, kVolumeFrameStride, kVolumeSize);
   RealVolume r;
   r.K = seq.K;
   r.pose = seq.pose;
-  r.vol = std::make_unique<Volume>(kRes, kSize);
-  for (int i = 0; i < kFrames; ++i) ref::integrate(*r.vol, seq.depth[i], r.K, r.pose[i], {});
+  r.vol = std::make_unique<Volume>(kVolumeRes, kVolumeSize);
+  for (int i = 0; i < kVolumeFrames; ++i) ref::integrate(*r.vol, seq.depth[i], r.K, r.pose[i], {});
   return r;
 }
 
@@ -58,31 +58,31 @@ const RealVolume& real_volume(bool noise) {
   return noise ? noisy : clean;
 }
 
-struct Maps {
+struct RaycastMaps {
   Image<Vec3f> vertex, normal;
 };
 
-Maps cast_ref(const Volume& vol, const Intrinsics& K, const Pose& pose, int w = kW, int h = kH) {
-  Maps m;
+RaycastMaps cast_ref(const Volume& vol, const Intrinsics& K, const Pose& pose, int w = kW, int h = kH) {
+  RaycastMaps m;
   ref::raycast(m.vertex, m.normal, w, h, vol, K, pose, {});
   return m;
 }
 
-Maps cast_hw(hw::HwContext& ctx, const Volume& vol, const Intrinsics& K, const Pose& pose, int w = kW, int h = kH) {
-  Maps m;
+RaycastMaps cast_hw(hw::HwContext& ctx, const Volume& vol, const Intrinsics& K, const Pose& pose, int w = kW, int h = kH) {
+  RaycastMaps m;
   hw::raycast(ctx, m.vertex, m.normal, w, h, vol, K, pose, {});
   return m;
 }
 
 /// The same in a context of its own, for tests that read no counts.
-Maps cast_hw(const Volume& vol, const Intrinsics& K, const Pose& pose, int w = kW, int h = kH) {
+RaycastMaps cast_hw(const Volume& vol, const Intrinsics& K, const Pose& pose, int w = kW, int h = kH) {
   hw::HwContext ctx;
   return cast_hw(ctx, vol, K, pose, w, h);
 }
 
 /// Pixels with a valid normal; every other pixel must hold vertex 0 (ref's miss), except a hit
 /// whose gradient vanished (ref keeps its vertex too: compare_vertex checks those against ref).
-int count_hits(const Maps& m, int* nonzero_misses = nullptr) {
+int count_hits(const RaycastMaps& m, int* nonzero_misses = nullptr) {
   int hits = 0, odd = 0;
   for (size_t i = 0; i < m.vertex.size(); ++i) {
     const Vec3f& v = m.vertex.data[i];
@@ -101,11 +101,11 @@ class RaycastHwReal : public ::testing::TestWithParam<bool> {};
 TEST_P(RaycastHwReal, MatchesRefFromRealPoses) {
   hw::HwContext ctx;  // this test's own hw buffers and counts
   const RealVolume& rv = real_volume(GetParam());
-  for (int f : {0, kFrames - 1}) {
-    SCOPED_TRACE("pose of frame " + std::to_string(f * kFrameStride));
-    const Maps ref = cast_ref(*rv.vol, rv.K, rv.pose[f]);
+  for (int f : {0, kVolumeFrames - 1}) {
+    SCOPED_TRACE("pose of frame " + std::to_string(f * kVolumeFrameStride));
+    const RaycastMaps ref = cast_ref(*rv.vol, rv.K, rv.pose[f]);
     ctx.reset_counters();
-    const Maps hw = cast_hw(ctx, *rv.vol, rv.K, rv.pose[f]);
+    const RaycastMaps hw = cast_hw(ctx, *rv.vol, rv.K, rv.pose[f]);
     int ref_odd = 0, hw_odd = 0;
     const int ref_hits = count_hits(ref, &ref_odd), hw_hits = count_hits(hw, &hw_odd);
     EXPECT_EQ(hw_odd, ref_odd) << "invalid normals with a vertex (vanished gradients)";
@@ -114,7 +114,7 @@ TEST_P(RaycastHwReal, MatchesRefFromRealPoses) {
     const eval::KernelError en = eval::compare_normal(ref.normal, hw.normal);
     std::printf("[ raycast hw ] %s pose %d: vertex mean rel %.3g %% max abs %.3g m mismatches %llu of %llu; "
                 "normal mean rel %.3g %% max abs %.3g mismatches %llu of %llu; steps %llu fetches %llu\n",
-                GetParam() ? "noisy" : "clean", f * kFrameStride, ev.mean_rel_error_pct, ev.max_abs_error,
+                GetParam() ? "noisy" : "clean", f * kVolumeFrameStride, ev.mean_rel_error_pct, ev.max_abs_error,
                 static_cast<unsigned long long>(ev.validity_mismatches), static_cast<unsigned long long>(ev.elements),
                 en.mean_rel_error_pct, en.max_abs_error, static_cast<unsigned long long>(en.validity_mismatches),
                 static_cast<unsigned long long>(en.elements),
@@ -155,7 +155,7 @@ TEST(RaycastHw, RecoversIntegratedPlane) {
   cam(0, 3) = 2;
   cam(1, 3) = 2;
   for (int i = 0; i < 3; ++i) ref::integrate(vol, depth, K, cam, {});
-  const Maps hw = cast_hw(vol, K, cam);
+  const RaycastMaps hw = cast_hw(vol, K, cam);
   int checked = 0;
   for (int y = 16; y < kH - 16; ++y) {
     for (int x = 16; x < kW - 16; ++x) {
@@ -169,7 +169,7 @@ TEST(RaycastHw, RecoversIntegratedPlane) {
   }
   EXPECT_GT(checked, 50000);
   // And it is ref's plane, to rounding.
-  const Maps ref = cast_ref(vol, K, cam);
+  const RaycastMaps ref = cast_ref(vol, K, cam);
   const eval::KernelError ev = eval::compare_vertex(ref.vertex, hw.vertex);
   EXPECT_EQ(ev.validity_mismatches, 0u);
   EXPECT_LT(ev.max_abs_error, 5e-5);  // measured 1.1e-5 m
@@ -191,7 +191,7 @@ TEST(RaycastHw, MatchesRefOnPartialBricksFromOutside) {
     Pose from = cam;
     from(0, 3) = 2.3f;  // off-axis, so that rays cross the volume's side faces too
     from(2, 3) = z0;
-    const Maps ref = cast_ref(vol, K, from), hw = cast_hw(vol, K, from);
+    const RaycastMaps ref = cast_ref(vol, K, from), hw = cast_hw(vol, K, from);
     ASSERT_GT(count_hits(ref), kW * kH / 4);
     const eval::KernelError ev = eval::compare_vertex(ref.vertex, hw.vertex);
     const eval::KernelError en = eval::compare_normal(ref.normal, hw.normal);
@@ -211,7 +211,7 @@ TEST(RaycastHw, EmptyVolumeGivesNoHits) {
   cam(0, 3) = 2;
   cam(1, 3) = 2;
   ctx.reset_counters();
-  const Maps hw = cast_hw(ctx, vol, {240.0f, 240.0f, 159.5f, 119.5f}, cam);
+  const RaycastMaps hw = cast_hw(ctx, vol, {240.0f, 240.0f, 159.5f, 119.5f}, cam);
   int odd = 0;
   EXPECT_EQ(count_hits(hw, &odd), 0);
   EXPECT_EQ(odd, 0) << "misses are vertex 0";
@@ -230,9 +230,9 @@ TEST(RaycastHw, RejectsSizesBeyondTheDesign) {
 TEST(RaycastHw, CsimTimeAgainstRef) {
   const RealVolume& rv = real_volume(true);
   const auto t0 = std::chrono::steady_clock::now();
-  const Maps ref = cast_ref(*rv.vol, rv.K, rv.pose.back());
+  const RaycastMaps ref = cast_ref(*rv.vol, rv.K, rv.pose.back());
   const auto t1 = std::chrono::steady_clock::now();
-  const Maps hw = cast_hw(*rv.vol, rv.K, rv.pose.back());
+  const RaycastMaps hw = cast_hw(*rv.vol, rv.K, rv.pose.back());
   const auto t2 = std::chrono::steady_clock::now();
   const double ref_ms = std::chrono::duration<double, std::milli>(t1 - t0).count();
   const double hw_ms = std::chrono::duration<double, std::milli>(t2 - t1).count();

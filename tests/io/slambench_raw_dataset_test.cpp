@@ -6,7 +6,7 @@
 namespace hf::io::test {
 namespace {
 
-constexpr int kW = 16, kH = 12;
+constexpr int kRawW = 16, kRawH = 12;
 
 void put32(std::vector<unsigned char>& b, uint32_t v) {
   for (int i = 0; i < 4; ++i) b.push_back(static_cast<unsigned char>(v >> (8 * i)));
@@ -27,11 +27,11 @@ void put_frame(std::vector<unsigned char>& b, const Image<uint16_t>& d, uint32_t
 
 std::vector<unsigned char> make_raw(int n) {
   std::vector<unsigned char> b;
-  for (int i = 0; i < n; ++i) put_frame(b, random_depth(kW, kH, static_cast<uint32_t>(i), 1, 20000), kW, kH);
+  for (int i = 0; i < n; ++i) put_frame(b, random_depth(kRawW, kRawH, static_cast<uint32_t>(i), 1, 20000), kRawW, kRawH);
   return b;
 }
 
-const size_t kFrameBytes = 8 + 2 * kW * kH + 8 + 3 * kW * kH;
+const size_t kFrameBytes = 8 + 2 * kRawW * kRawH + 8 + 3 * kRawW * kRawH;
 
 TEST(SlambenchRaw, ReadsEveryFrame) {
   TempDir dir("raw");
@@ -40,8 +40,8 @@ TEST(SlambenchRaw, ReadsEveryFrame) {
   auto ds = open_dataset(file.string());
   const DatasetInfo& info = ds->info();
   EXPECT_EQ(info.kind, "slambench-raw");
-  EXPECT_EQ(info.width, kW);
-  EXPECT_EQ(info.height, kH);
+  EXPECT_EQ(info.width, kRawW);
+  EXPECT_EQ(info.height, kRawH);
   EXPECT_EQ(info.units_per_metre, 1000.0f);
   EXPECT_EQ(info.camera.fx, 531.15f);
   EXPECT_EQ(info.camera.fy, 531.15f);
@@ -51,8 +51,8 @@ TEST(SlambenchRaw, ReadsEveryFrame) {
   ASSERT_EQ(ds->size(), 3u);
   for (size_t i : {2, 0, 1}) {  // any order
     const DepthFrame f = ds->frame(i);
-    EXPECT_EQ(f.depth.width, kW);
-    EXPECT_EQ(f.depth.data, random_depth(kW, kH, static_cast<uint32_t>(i), 1, 20000).data) << i;
+    EXPECT_EQ(f.depth.width, kRawW);
+    EXPECT_EQ(f.depth.data, random_depth(kRawW, kRawH, static_cast<uint32_t>(i), 1, 20000).data) << i;
     EXPECT_DOUBLE_EQ(f.timestamp_s, i / 30.0);
     EXPECT_EQ(f.units_per_metre, 1000.0f);
   }
@@ -108,12 +108,12 @@ TEST(SlambenchRaw, AbsurdHeadersAreRefused) {
   EXPECT_TRUE(fails_naming([&] { open_dataset(file.string()); }, {file.string(), "frame 0", "100000x12"}));
 
   b = make_raw(1);
-  b[2 * kW * kH + 8] = 0;  // rgb width 0
+  b[2 * kRawW * kRawH + 8] = 0;  // rgb width 0
   write_bytes(file, b);
   EXPECT_TRUE(fails_naming([&] { open_dataset(file.string()); }, {file.string(), "frame 0", "rgb header says 0x12"}));
 
   b = make_raw(1);
-  put_frame(b, random_depth(kW + 1, kH, 1), kW + 1, kH);
+  put_frame(b, random_depth(kRawW + 1, kRawH, 1), kRawW + 1, kRawH);
   write_bytes(file, b);
   EXPECT_TRUE(fails_naming([&] { open_dataset(file.string()); }, {file.string(), "frame 1", "17x12", "16x12"}));
 

@@ -11,11 +11,12 @@
 #include "io/synthetic/scene_impl.hpp"
 #include "io/synthetic/shared_file_search.hpp"
 #include "io/synthetic/synthetic.hpp"
+#include "synthetic_test_util.hpp"
 
 namespace hf::io {
 namespace {
 
-const std::string kTrajectory = HF_SHARED_DIR "/data/icl_nuim_lr2.gt.freiburg";
+using test::kTrajectory;
 
 SyntheticOptions small_options() {
   SyntheticOptions o;

@@ -15,14 +15,7 @@ namespace hf::io {
 namespace {
 
 using test::look_pose;
-
-SyntheticOptions options(bool noise) {
-  SyntheticOptions o;
-  o.trajectory_path = HF_SHARED_DIR "/data/icl_nuim_lr2.gt.freiburg";
-  o.noise.enabled = noise;
-  return o;
-}
-
+using test::render_options;
 
 /// Only the mechanism under test: every other noise source off.
 NoiseModel only(bool disparity, float dropout, bool grazing, bool shadows) {
@@ -65,7 +58,7 @@ TEST(SyntheticNoise, DisparityModelIsTheKinectOrderOfMagnitude) {
 void wall_noise(float distance, double& std_m, double& mean_m, double& mean_z, size_t& n) {
   SyntheticScene scene;
   const Pose pose = look_pose({0.15f, -0.3f, -3.0f + distance}, 180, 0);
-  const SyntheticOptions exact_opts = options(false), noisy_opts = options(true);
+  const SyntheticOptions exact_opts = render_options(false), noisy_opts = render_options(true);
   const Image<uint16_t> exact = synth::render_depth(scene, exact_opts, pose, 0);
   const Image<uint16_t> noisy = synth::render_depth(scene, noisy_opts, pose, 0);
   double s = 0, s2 = 0, sz = 0;
@@ -108,7 +101,7 @@ TEST(SyntheticNoise, DepthErrorStdMatchesTheDisparityModel) {
 TEST(SyntheticNoise, NoiseOffIsExactWhateverTheOtherSettings) {
   SyntheticScene scene;
   const Pose pose = look_pose({0.2f, -0.2f, -1.2f}, 150, 5);
-  SyntheticOptions a = options(false), b = options(false);
+  SyntheticOptions a = render_options(false), b = render_options(false);
   b.noise.disparity_sigma_px = 1.0f;
   b.noise.dropout_prob = 0.5f;
   b.noise.lateral_sigma_px = 2.0f;
@@ -123,7 +116,7 @@ TEST(SyntheticNoise, NoiseOffIsExactWhateverTheOtherSettings) {
 TEST(SyntheticNoise, IndependentDropoutMatchesItsProbability) {
   SyntheticScene scene;
   const Pose pose = look_pose({0.2f, -0.2f, -1.2f}, 150, 5);
-  SyntheticOptions exact = options(false), drop = options(true);
+  SyntheticOptions exact = render_options(false), drop = render_options(true);
   drop.noise = only(false, 0.1f, false, false);
   const Image<uint16_t> a = synth::render_depth(scene, exact, pose, 5), b = synth::render_depth(scene, drop, pose, 5);
   size_t valid = 0, dropped = 0, changed = 0;
@@ -144,7 +137,7 @@ TEST(SyntheticNoise, GrazingSurfacesDropOutBetweenTheRampAngles) {
   // Looking forward and up at the ceiling from 0.6 m below it: incidence runs from ~30 to ~80
   // degrees within range.
   const Pose pose = look_pose({0.3f, -0.9f, -2.6f}, 10, 35);
-  SyntheticOptions exact = options(false), graze = options(true);
+  SyntheticOptions exact = render_options(false), graze = render_options(true);
   graze.noise = only(false, 0.0f, true, false);
   const Image<uint16_t> a = synth::render_depth(scene, exact, pose, 1), b = synth::render_depth(scene, graze, pose, 1);
   const Intrinsics& k = exact.camera;
@@ -199,9 +192,9 @@ double shadow_side_fraction(const Image<uint16_t>& exact, const Image<uint16_t>&
 }
 
 TEST(SyntheticNoise, ProjectorShadowsFallOnTheFarSideOfDepthEdges) {
-  SyntheticDataset ds(options(false));
+  SyntheticDataset ds(render_options(false));
   const Pose pose = ds.info().ground_truth[480].pose.cast<float>();  // door, plant, boxes, plank
-  SyntheticOptions shadow = options(true);
+  SyntheticOptions shadow = render_options(true);
   shadow.noise = only(false, 0.0f, false, true);
   const Image<uint16_t> exact = synth::render_depth(ds.scene(), ds.options(), pose, 480);
   const Image<uint16_t> right = synth::render_depth(ds.scene(), shadow, pose, 480);

@@ -15,20 +15,9 @@
 namespace hf::io {
 namespace {
 
+using test::kTrajectory;
 using test::look_pose;
-
-const char* const kTrajectory = HF_SHARED_DIR "/data/icl_nuim_lr2.gt.freiburg";
-
-SyntheticOptions options(bool noise, int width = 640, int height = 480) {
-  SyntheticOptions o;
-  o.trajectory_path = kTrajectory;
-  o.noise.enabled = noise;
-  o.width = width;
-  o.height = height;
-  o.camera = o.camera.scaled(640.0f / static_cast<float>(width));
-  return o;
-}
-
+using test::render_options;
 
 /// Where pixel (u, v)'s ray K^-1 (u, v, 1) meets the plane n . x = c: the ray parameter, which is
 /// the depth along the optical axis because the direction's camera z is 1.
@@ -49,7 +38,7 @@ struct PlaneCheck {
 };
 
 TEST(SyntheticRender, NoiseFreeDepthMatchesAnalyticPlanes) {
-  const SyntheticOptions o = options(false);
+  const SyntheticOptions o = render_options(false);
   SyntheticScene scene;
   const PlaneCheck checks[] = {
       // Straight down at the floor (y = 1.3) between the coffee table, the ball and the boxes.
@@ -86,7 +75,7 @@ TEST(SyntheticRender, NoiseFreeDepthMatchesAnalyticPlanes) {
 }
 
 TEST(SyntheticRender, EveryTwentiethViewIsMostlyValidWithoutNoise) {
-  SyntheticDataset ds(options(false));
+  SyntheticDataset ds(render_options(false));
   double min_fraction = 1.0;
   size_t worst = 0;
   for (size_t i = 0; i < ds.size(); i += 20) {
@@ -104,7 +93,7 @@ TEST(SyntheticRender, EveryTwentiethViewIsMostlyValidWithoutNoise) {
 }
 
 TEST(SyntheticRender, FramesAreDeterministicAcrossRunsAndThreadCounts) {
-  SyntheticDataset ds(options(true));
+  SyntheticDataset ds(render_options(true));
   const int threads = omp_get_max_threads();
   omp_set_num_threads(1);
   const DepthFrame one = ds.frame(123);
@@ -115,17 +104,17 @@ TEST(SyntheticRender, FramesAreDeterministicAcrossRunsAndThreadCounts) {
   EXPECT_EQ(one.depth.data, two.depth.data);
   EXPECT_EQ(two.depth.data, again.depth.data);
   // A fresh dataset renders the same frame identically: no state carries between frames.
-  SyntheticDataset fresh(options(true));
+  SyntheticDataset fresh(render_options(true));
   EXPECT_EQ(fresh.frame(123).depth.data, one.depth.data);
   // Noise differs between frames and between seeds.
-  SyntheticOptions other_seed = options(true);
+  SyntheticOptions other_seed = render_options(true);
   other_seed.noise.seed = 7;
   SyntheticDataset seeded(other_seed);
   EXPECT_NE(seeded.frame(123).depth.data, one.depth.data);
 }
 
 TEST(SyntheticRender, CullingMatchesBruteForce) {
-  const SyntheticOptions o = options(true, 320, 240);
+  const SyntheticOptions o = render_options(true, 320, 240);
   SyntheticDataset ds(o);
   for (size_t i : {0u, 150u, 300u, 480u, 600u, 790u}) {
     const Pose p = ds.info().ground_truth[i].pose.cast<float>();
@@ -141,7 +130,7 @@ TEST(SyntheticRender, FrameTimeOnOneCore) {
   const int threads = omp_get_max_threads();
   omp_set_num_threads(1);
   for (bool noise : {false, true}) {
-    SyntheticDataset ds(options(noise));
+    SyntheticDataset ds(render_options(noise));
     double total_ms = 0;
     int n = 0;
     for (size_t i = 0; i < ds.size(); i += 220) {

@@ -8,11 +8,12 @@
 #include "io/synthetic/scene_impl.hpp"
 #include "io/synthetic/synthetic.hpp"
 #include "io/trajectory_io.hpp"
+#include "synthetic_test_util.hpp"
 
 namespace hf::io {
 namespace {
 
-const char* const kTrajectory = HF_SHARED_DIR "/data/icl_nuim_lr2.gt.freiburg";
+using test::kTrajectory;
 
 TEST(SyntheticScene, HasAtLeastADozenObjects) {
   SyntheticScene scene;

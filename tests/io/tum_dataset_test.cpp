@@ -8,20 +8,20 @@
 namespace hf::io::test {
 namespace {
 
-constexpr int kW = 40, kH = 30;
+constexpr int kTumW = 40, kTumH = 30;
 
 MemoryDataset make_memory_dataset(size_t n, float units_per_metre, uint16_t max_raw, bool with_gt) {
   MemoryDataset d;
   d.info_.kind = "synthetic";
   d.info_.path = "memory";
-  d.info_.width = kW;
-  d.info_.height = kH;
+  d.info_.width = kTumW;
+  d.info_.height = kTumH;
   d.info_.camera = {500.5f, 501.25f, 20.1f, 14.9f};
   d.info_.units_per_metre = units_per_metre;
   for (size_t i = 0; i < n; ++i) {
     DepthFrame f;
     f.timestamp_s = 1341846313.553992 + i * 0.033333;
-    f.depth = random_depth(kW, kH, static_cast<uint32_t>(100 + i), 1, max_raw);
+    f.depth = random_depth(kTumW, kTumH, static_cast<uint32_t>(100 + i), 1, max_raw);
     f.units_per_metre = units_per_metre;
     d.frames_.push_back(f);
     if (with_gt) {
@@ -48,8 +48,8 @@ TEST(TumDataset, WriteThenOpenGivesIdenticalFrames) {
   const DatasetInfo& info = ds->info();
   EXPECT_EQ(info.kind, "tum");
   EXPECT_EQ(info.path, dir.str("seq"));
-  EXPECT_EQ(info.width, kW);
-  EXPECT_EQ(info.height, kH);
+  EXPECT_EQ(info.width, kTumW);
+  EXPECT_EQ(info.height, kTumH);
   EXPECT_EQ(info.units_per_metre, 5000.0f);
   EXPECT_EQ(info.camera.fx, 500.5f);
   EXPECT_EQ(info.camera.fy, 501.25f);
@@ -119,7 +119,7 @@ TEST(TumDataset, WritesOnlyTheFirstNFramesAndKeepsEqualTimestampsApart) {
 }
 
 /// A TUM folder made by hand: depth/<i>.png, rgb/<i>.png (8-bit), and the given list files.
-void make_tum_folder(const fs::path& dir, int n, int w = kW, int h = kH) {
+void make_tum_folder(const fs::path& dir, int n, int w = kTumW, int h = kTumH) {
   fs::create_directories(dir / "depth");
   fs::create_directories(dir / "rgb");
   for (int i = 0; i < n; ++i) {
@@ -144,7 +144,7 @@ TEST(TumDataset, HandMadeFolderUsesTumDefaults) {
   EXPECT_EQ(ds->info().ground_truth.size(), 2u);
   ASSERT_EQ(ds->size(), 3u);
   EXPECT_DOUBLE_EQ(ds->frame(1).timestamp_s, 11.0);
-  EXPECT_EQ(ds->frame(2).depth.data, random_depth(kW, kH, 2).data);
+  EXPECT_EQ(ds->frame(2).depth.data, random_depth(kTumW, kTumH, 2).data);
   EXPECT_TRUE(fails_naming([&] { ds->frame(3); }, {seq.string(), "frame 3 out of range"}));
 }
 
@@ -178,12 +178,12 @@ TEST(TumDataset, AssociationsInEitherColumnOrder) {
   auto a = open_dataset(seq.string());
   ASSERT_EQ(a->size(), 2u);
   EXPECT_DOUBLE_EQ(a->frame(1).timestamp_s, 2.01);
-  EXPECT_EQ(a->frame(1).depth.data, random_depth(kW, kH, 1).data);
+  EXPECT_EQ(a->frame(1).depth.data, random_depth(kTumW, kTumH, 1).data);
 
   write_text(seq / "associations.txt", "1.01 depth/0.png 1.0 rgb/0.png\n2.01 depth/1.png 2.0 rgb/1.png\n");
   auto b = open_dataset(seq.string());
   EXPECT_DOUBLE_EQ(b->frame(0).timestamp_s, 1.01);
-  EXPECT_EQ(b->frame(0).depth.data, random_depth(kW, kH, 0).data);
+  EXPECT_EQ(b->frame(0).depth.data, random_depth(kTumW, kTumH, 0).data);
 }
 
 TEST(TumDataset, AssociationsWithUninformativeNamesUseTheSixteenBitFile) {
@@ -191,14 +191,14 @@ TEST(TumDataset, AssociationsWithUninformativeNamesUseTheSixteenBitFile) {
   const fs::path seq = dir.path() / "seq";
   fs::create_directories(seq / "a");
   fs::create_directories(seq / "b");
-  write_png_rgb8((seq / "a" / "0.png").string(), Image<Rgb8>(kW, kH));
-  write_png_u16((seq / "b" / "0.png").string(), random_depth(kW, kH, 9));
+  write_png_rgb8((seq / "a" / "0.png").string(), Image<Rgb8>(kTumW, kTumH));
+  write_png_u16((seq / "b" / "0.png").string(), random_depth(kTumW, kTumH, 9));
   write_text(seq / "associations.txt", "5 a/0.png 6 b/0.png\n");
   auto ds = open_dataset(seq.string());
   EXPECT_DOUBLE_EQ(ds->frame(0).timestamp_s, 6.0);
-  EXPECT_EQ(ds->frame(0).depth.data, random_depth(kW, kH, 9).data);
+  EXPECT_EQ(ds->frame(0).depth.data, random_depth(kTumW, kTumH, 9).data);
 
-  write_png_rgb8((seq / "b" / "0.png").string(), Image<Rgb8>(kW, kH));
+  write_png_rgb8((seq / "b" / "0.png").string(), Image<Rgb8>(kTumW, kTumH));
   EXPECT_TRUE(fails_naming([&] { open_dataset(seq.string()); },
                            {(seq / "associations.txt").string() + ":1:", "cannot tell", "neither"}));
 }
@@ -244,7 +244,7 @@ TEST(TumDataset, FrameOfAnotherSizeIsNamedWithBothSizes) {
   TempDir dir("tumm");
   const fs::path seq = dir.path() / "seq";
   make_tum_folder(seq, 2);
-  write_png_u16((seq / "depth" / "1.png").string(), random_depth(kW + 1, kH, 1));
+  write_png_u16((seq / "depth" / "1.png").string(), random_depth(kTumW + 1, kTumH, 1));
   write_text(seq / "depth.txt", "1 depth/0.png\n2 depth/1.png\n");
   auto ds = open_dataset(seq.string());
   EXPECT_NO_THROW(ds->frame(0));

@@ -172,7 +172,7 @@ TEST_F(FastTrackOnRealFrames, ReduceMatchesRef) {
 
 /// Runs `fn` with n OpenMP threads and restores the previous setting.
 template <class F>
-void with_threads(int n, F fn) {
+void run_with_threads(int n, F fn) {
   const int before = omp_get_max_threads();
   omp_set_num_threads(n);
   fn();
@@ -189,7 +189,7 @@ TEST_F(FastTrackOnRealFrames, SumsDoNotDependOnThreadCount) {
   ReduceSums fused[3], reduced[3];
   const int threads[3] = {1, 2, 3};
   for (int i = 0; i < 3; ++i) {
-    with_threads(threads[i], [&] {
+    run_with_threads(threads[i], [&] {
       fast::track_reduce(fused[i], L.vertex, L.normal, fp.model_vertex, fp.model_normal, fp.true_pose, fp.model_pose,
                          fp.K, TrackParams{});
       fast::reduce(reduced[i], t);

@@ -32,22 +32,22 @@ namespace {
 constexpr bool kExact = kFloatExprsRoundAlike;
 
 // The thesis configuration: 320x240 compute size (ratio 2), 256^3 voxels over 8 m.
-constexpr int kRes = 256;
-constexpr float kSize = 8.0f;
+constexpr int kThesisRes = 256;
+constexpr float kThesisSize = 8.0f;
 constexpr int kFrames = 5;
 constexpr int kFrameStride = 8;  // frames 0, 8, ..., 32: ~0.3 m of real camera motion
 
 /// Noisy frames 0, 8, ..., 32 (support/depth_sequence.hpp).
 
 const DepthSequence& sequence() {
-  static const DepthSequence seq = make_depth_sequence(true, kFrames, kFrameStride, kSize);
+  static const DepthSequence seq = make_depth_sequence(true, kFrames, kFrameStride, kThesisSize);
   return seq;
 }
 
 /// ref::integrate of every frame of the sequence.
 const Volume& ref_volume() {
   static const std::unique_ptr<Volume> vol = [] {
-    auto v = std::make_unique<Volume>(kRes, kSize);
+    auto v = std::make_unique<Volume>(kThesisRes, kThesisSize);
     for (int i = 0; i < kFrames; ++i) ref::integrate(*v, sequence().depth[i], sequence().K, sequence().pose[i], {});
     return v;
   }();
@@ -114,7 +114,7 @@ size_t unmarked_voxels(const Volume& vol) {
 
 TEST(VolumeFast, IntegrateMatchesRefVoxelForVoxelOverFrames) {
   const DepthSequence& seq = sequence();
-  Volume by_ref(kRes, kSize), by_fast(kRes, kSize);
+  Volume by_ref(kThesisRes, kThesisSize), by_fast(kThesisRes, kThesisSize);
   for (int i = 0; i < kFrames; ++i) {
     SCOPED_TRACE("after frame " + std::to_string(i * kFrameStride));
     ref::integrate(by_ref, seq.depth[i], seq.K, seq.pose[i], {});
@@ -154,7 +154,7 @@ TEST(VolumeFast, RaycastMatchesRefFromTrackedAndFreshPoses) {
 TEST(VolumeFast, StaleCacheIsRebuiltAfterRefIntegrate) {
   const DepthSequence& seq = sequence();
   // The fast pipeline's state after four frames: fast integrate, fast raycast (cache current).
-  Volume vol(kRes, kSize);
+  Volume vol(kThesisRes, kThesisSize);
   for (int i = 0; i < kFrames - 1; ++i) fast::integrate(vol, seq.depth[i], seq.K, seq.pose[i], {});
   cast(vol, seq.pose[kFrames - 2], Schedule::fast);
   ASSERT_TRUE(vol.occupancy.masks_valid && vol.occupancy.cells_valid);
@@ -178,7 +178,7 @@ TEST(VolumeFast, StaleCacheIsRebuiltAfterRefIntegrate) {
 
 TEST(VolumeFast, DirectVoxelWritesNeedInvalidateOccupancy) {
   const DepthSequence& seq = sequence();
-  Volume vol(kRes, kSize);
+  Volume vol(kThesisRes, kThesisSize);
   fast::integrate(vol, seq.depth[0], seq.K, seq.pose[0], {});
   const Maps before = cast(vol, seq.pose[0], Schedule::fast);
   // A solid block 1 m in front of the camera, in space the cache knows to be empty, written
@@ -204,7 +204,7 @@ TEST(VolumeFast, DirectVoxelWritesNeedInvalidateOccupancy) {
 
 TEST(VolumeFast, ResetEmptiesTheCache) {
   const DepthSequence& seq = sequence();
-  Volume vol(kRes, kSize);
+  Volume vol(kThesisRes, kThesisSize);
   fast::integrate(vol, seq.depth[0], seq.K, seq.pose[0], {});
   ASSERT_GT(cast(vol, seq.pose[0], Schedule::fast).hits, kW * kH / 2);
   vol.reset();
@@ -218,7 +218,7 @@ TEST(VolumeFast, ResetEmptiesTheCache) {
 }
 
 TEST(VolumeFast, OccupancyGridIsSmall) {
-  const Volume vol(kRes, kSize);
+  const Volume vol(kThesisRes, kThesisSize);
   const BrickOccupancy& occ = vol.occupancy;
   const size_t bytes = occ.voxel_masks.size() + occ.sub_cells.size() + occ.distance.size();
   EXPECT_EQ(bytes, 64u * 64 * 64 + 2u * 32 * 32 * 32);  // 320 KiB

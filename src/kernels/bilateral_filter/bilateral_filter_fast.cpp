@@ -27,7 +27,7 @@ namespace {
 constexpr int kRun = 128;
 
 /// Below this many pixels (~25 us of work) waking a second thread costs more than it saves.
-constexpr int kMinParallelPixels = 1024;
+constexpr int kBilateralMinParallelPixels = 1024;
 
 /// Adds one window offset's term to the sums of n consecutive interior pixels.
 void accumulate_run(float* __restrict sum_w, float* __restrict sum_wd, const float* __restrict neighbour,
@@ -50,7 +50,7 @@ void filter(Image<float>& out, const Image<float>& in, const BilateralParams& p)
   const int x0 = std::min(r, w), x1 = std::max(w - r, x0);
   const float* src = in.data.data();
   float* dst = out.data.data();
-#pragma omp parallel for schedule(static) if (static_cast<long long>(w) * h >= kMinParallelPixels)
+#pragma omp parallel for schedule(static) if (static_cast<long long>(w) * h >= kBilateralMinParallelPixels)
   for (int y = 0; y < h; ++y) {
     // Rows are clamped to the image here, columns below (border) or not at all (interior).
     const float* row[D];

@@ -10,12 +10,6 @@
 
 namespace hf::fast {
 
-namespace {
-/// Below this many pixels (the 80x60 pyramid level) the work is a few microseconds, less than
-/// waking a second thread costs, so the loop stays on the calling thread.
-constexpr int kMinParallelPixels = 8192;
-}  // namespace
-
 void depth2vertex(Image<Vec3f>& out, const Image<float>& depth, const Intrinsics& K) {
   check_image_shape("depth2vertex", "depth image", depth);
   if (!(K.fx != 0.0f) || !(K.fy != 0.0f) || !std::isfinite(K.fx) || !std::isfinite(K.fy) || !std::isfinite(K.cx) ||
@@ -27,7 +21,7 @@ void depth2vertex(Image<Vec3f>& out, const Image<float>& depth, const Intrinsics
   const float inv_fx = 1.0f / K.fx, inv_fy = 1.0f / K.fy, cx = K.cx, cy = K.cy;
   const float* src = depth.data.data();
   Vec3f* dst = out.data.data();
-#pragma omp parallel for schedule(static) if (static_cast<long long>(w) * h >= kMinParallelPixels)
+#pragma omp parallel for schedule(static) if (static_cast<long long>(w) * h >= kPyramidMinParallelPixels)
   for (int y = 0; y < h; ++y) {
     const float* d = src + static_cast<size_t>(y) * w;
     Vec3f* o = dst + static_cast<size_t>(y) * w;

@@ -11,12 +11,6 @@
 
 namespace hf::fast {
 
-namespace {
-/// Below this many pixels (the 80x60 pyramid level) the work is a few microseconds, less than
-/// waking a second thread costs, so the loop stays on the calling thread.
-constexpr int kMinParallelPixels = 8192;
-}  // namespace
-
 void half_sample(Image<float>& out, const Image<float>& in, const HalfSampleParams& p) {
   check_image_shape("half_sample", "depth image", in);
   // e_delta <= 0 would drop even the top-left pixel and divide by a zero count.
@@ -27,7 +21,7 @@ void half_sample(Image<float>& out, const Image<float>& in, const HalfSamplePara
   const float e_delta = p.e_delta_m;
   const float* src = in.data.data();
   float* dst = out.data.data();
-#pragma omp parallel for schedule(static) if (static_cast<long long>(w) * h >= kMinParallelPixels)
+#pragma omp parallel for schedule(static) if (static_cast<long long>(w) * h >= kPyramidMinParallelPixels)
   for (int y = 0; y < h; ++y) {
     const float* top = src + static_cast<size_t>(2 * y) * in.width;
     const float* bottom = top + in.width;

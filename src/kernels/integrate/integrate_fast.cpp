@@ -24,8 +24,8 @@ namespace hf::fast {
 namespace {
 
 constexpr int kRows = 8;  // rows of voxels per parallel task: a whole number of sub-bricks
-constexpr int kSubShift = BrickOccupancy::kSubShift;
-static_assert(kRows % (1 << kSubShift) == 0, "a sub-brick's masks must have a single writer");
+constexpr int kSubBrickShift = BrickOccupancy::kSubShift;
+static_assert(kRows % (1 << kSubBrickShift) == 0, "a sub-brick's masks must have a single writer");
 
 /// Half-open range [lo, hi) of voxel x indices; empty when lo >= hi.
 struct Span {
@@ -172,7 +172,7 @@ void integrate(Volume& vol, const Image<float>& depth, const Intrinsics& K, cons
 
   Voxel* voxels = vol.voxels.data();
   BrickOccupancy& occ = vol.occupancy;
-  const int ns = (n + (1 << kSubShift) - 1) >> kSubShift;
+  const int ns = (n + (1 << kSubBrickShift) - 1) >> kSubBrickShift;
   // Keep the cache only if it was valid before; a stale one is rescanned by the raycast anyway.
   const bool track_occupancy = occ.masks_valid && occ.sub_bricks == ns &&
                                occ.voxel_masks.size() == static_cast<size_t>(ns) * ns * ns;
@@ -222,7 +222,7 @@ void integrate(Volume& vol, const Image<float>& depth, const Intrinsics& K, cons
           iu[x] = in ? static_cast<int>(uc) : -1;
           iv[x] = static_cast<int>(vc);
         }
-        uint8_t* mask_row = masks ? masks + (static_cast<size_t>(z >> kSubShift) * ns + (y >> kSubShift)) * ns : nullptr;
+        uint8_t* mask_row = masks ? masks + (static_cast<size_t>(z >> kSubBrickShift) * ns + (y >> kSubBrickShift)) * ns : nullptr;
         for (int x = sp.lo; x < sp.hi; ++x) {
           if (iu[x] < 0) continue;
           const float d = dpix[static_cast<size_t>(iv[x]) * dw + iu[x]];
@@ -233,7 +233,7 @@ void integrate(Volume& vol, const Image<float>& depth, const Intrinsics& K, cons
             vox.tsdf = Voxel::pack(tsdf);
             vox.weight = static_cast<int16_t>(w);
             if (mask_row && vox.tsdf < kSkipTsdfPacked)
-              mask_row[x >> kSubShift] |= static_cast<uint8_t>(brick_subset_bits(x, y, z, kSubShift));
+              mask_row[x >> kSubBrickShift] |= static_cast<uint8_t>(brick_subset_bits(x, y, z, kSubBrickShift));
           }
         }
         // ref's pc = pc + dz, for the positions later slices still read.

@@ -24,13 +24,6 @@ static_assert(sizeof(VoxelWord) == sizeof(Voxel) && offsetof(VoxelWord, tsdf) ==
 
 constexpr int kSlabs = 16;  // work items (compute-unit calls) per integrate
 
-void to_array(float (&m)[12], const Rigid<float>& r) {
-  for (int i = 0; i < 3; ++i) {
-    for (int j = 0; j < 3; ++j) m[4 * i + j] = r.r[i][j];
-    m[4 * i + 3] = r.t[i];
-  }
-}
-
 }  // namespace
 
 void integrate(HwContext& ctx, Volume& vol, const Image<float>& depth, const Intrinsics& K, const Pose& pose,

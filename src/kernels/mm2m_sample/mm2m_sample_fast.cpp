@@ -10,12 +10,6 @@
 
 namespace hf::fast {
 
-namespace {
-/// Below this many pixels (the 80x60 pyramid level) the work is a few microseconds, less than
-/// waking a second thread costs, so the loop stays on the calling thread.
-constexpr int kMinParallelPixels = 8192;
-}  // namespace
-
 void mm2m_sample(Image<float>& out, const Image<uint16_t>& in, const Mm2mParams& p) {
   check_image_shape("mm2m_sample", "depth image", in);
   if (p.ratio < 1) throw InputError("mm2m_sample: ratio must be at least 1 (got " + std::to_string(p.ratio) + ")");
@@ -27,7 +21,7 @@ void mm2m_sample(Image<float>& out, const Image<uint16_t>& in, const Mm2mParams&
   const float units = p.units_per_metre;
   const uint16_t* src = in.data.data();
   float* dst = out.data.data();
-#pragma omp parallel for schedule(static) if (static_cast<long long>(w) * h >= kMinParallelPixels)
+#pragma omp parallel for schedule(static) if (static_cast<long long>(w) * h >= kPyramidMinParallelPixels)
   for (int y = 0; y < h; ++y) {
     const uint16_t* row = src + static_cast<size_t>(y) * ratio * in.width;
     float* o = dst + static_cast<size_t>(y) * w;

@@ -24,13 +24,6 @@ void pack(std::vector<TrackInWord>& dst, const Image<Vec3f>& vertex, const Image
   for (size_t i = 0; i < vertex.size(); ++i) dst[i] = {vertex.data[i], normal.data[i]};
 }
 
-void to_array(float (&m)[12], const Rigid<float>& r) {
-  for (int i = 0; i < 3; ++i) {
-    for (int j = 0; j < 3; ++j) m[4 * i + j] = r.r[i][j];
-    m[4 * i + 3] = r.t[i];
-  }
-}
-
 void check_sizes(const Image<Vec3f>& a, const Image<Vec3f>& b, const char* what) {
   if (a.width != b.width || a.height != b.height || a.size() != b.size() ||
       a.size() != static_cast<size_t>(a.width) * static_cast<size_t>(a.height))

@@ -11,19 +11,13 @@
 
 namespace hf::fast {
 
-namespace {
-/// Below this many pixels (the 80x60 pyramid level) the work is a few microseconds, less than
-/// waking a second thread costs, so the loop stays on the calling thread.
-constexpr int kMinParallelPixels = 8192;
-}  // namespace
-
 void vertex2normal(Image<Vec3f>& out, const Image<Vec3f>& v) {
   check_image_shape("vertex2normal", "vertex map", v);
   out.resize(v.width, v.height);
   const int w = v.width, h = v.height;
   const Vec3f* src = v.data.data();
   Vec3f* dst = out.data.data();
-#pragma omp parallel for schedule(static) if (static_cast<long long>(w) * h >= kMinParallelPixels)
+#pragma omp parallel for schedule(static) if (static_cast<long long>(w) * h >= kPyramidMinParallelPixels)
   for (int y = 0; y < h; ++y) {
     const Vec3f* mid = src + static_cast<size_t>(y) * w;
     const Vec3f* up = src + static_cast<size_t>(std::max(y - 1, 0)) * w;
