@@ -34,8 +34,9 @@ option(HF_BUILD_TESTS "Build the test suite" ON)
 
 # --- sanitizers and fuzzing (issue 12; docs/reliability.md) --------------------------------
 # HF_SANITIZE: AddressSanitizer + UndefinedBehaviorSanitizer on everything (scripts/sanitize.sh
-# builds the unit/e2e tests so in build-asan/). HF_FUZZ: clang only, every library instrumented
-# for libFuzzer plus ASan/UBSan, and the fuzz/ targets (scripts/fuzz.sh, in build-fuzz/).
+# builds the unit/e2e tests so in build-asan/). HF_FUZZ: clang only, ASan/UBSan plus libFuzzer's
+# coverage on the parsers (hf_io, hf_core), and the fuzz/ targets (scripts/fuzz.sh, the same
+# build-asan/).
 option(HF_SANITIZE "Build with -fsanitize=address,undefined" OFF)
 option(HF_FUZZ "Build the libFuzzer targets of fuzz/ (needs clang)" OFF)
 if(HF_FUZZ AND NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
@@ -43,16 +44,46 @@ if(HF_FUZZ AND NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   set(HF_FUZZ OFF)
 endif()
 if(HF_SANITIZE OR HF_FUZZ)
-  set(HF_SANITIZER_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  # UBSan's object-size check is left out: ASan already checks every access against its object's
+  # bounds, and that check stops clang inlining Eigen's accessors (941 out-of-line Eigen calls in
+  # the synthetic renderer with it, 323 without). With it, and with libFuzzer's coverage on every
+  # library, each interrupt test (a CLI run under the sanitizers) took 122 s; without them 41 s.
+  set(HF_SANITIZER_FLAGS -fsanitize=address,undefined -fno-sanitize=object-size -fno-sanitize-recover=undefined
+                         -fno-omit-frame-pointer)
   add_compile_options(${HF_SANITIZER_FLAGS})
   add_link_options(${HF_SANITIZER_FLAGS})
   # Link only the shared libraries used, as Debian's g++ does by default and clang does not:
   # libsystemc.so, linked through hf_fpga, otherwise demands an sc_main from every executable.
   add_link_options(-Wl,--as-needed)
 endif()
-if(HF_FUZZ)
-  add_compile_options(-fsanitize=fuzzer-no-link)
-endif()
+# In a sanitizer build the big headers of the test executables and the CLI (gtest, Eigen, CLI11,
+# nlohmann/json) are precompiled, once per executable instead of once per source file, and the
+# CLI's own sources, which only parse flags and call the libraries, are compiled at -O0: the
+# sanitizer build compiles in well under half the time (docs/reliability.md, "Cost in CI"). The
+# libraries and the tests keep CMAKE_CXX_FLAGS_DEBUG's -O1 (scripts/sanitize.sh): the tests'
+# own fixtures (ray-traced frames, Eigen geometry) ran up to 9 times slower at -O0. The Release
+# build precompiles nothing.
+function(hf_sanitizer_driver target)
+  if(HF_SANITIZE OR HF_FUZZ)
+    target_precompile_headers(${target} PRIVATE <Eigen/Core> <Eigen/Geometry> <string> <vector> ${ARGN})
+  endif()
+endfunction()
+
+# Unity builds (CMake's UNITY_BUILD: a target's sources compiled as a few combined files, up to 8
+# in each). Most of what the test executables and the CLI compile is the same code again in every
+# file: gtest, Eigen and tests/support/'s fixtures in each test file, CLI11 and nlohmann/json in
+# each CLI file. Combined, they compile in a fraction of the time (docs/reliability.md, "Cost in
+# CI"). The libraries, whose code the benchmarks time and the bit-for-bit tests compare, stay one
+# object per source file in a normal build; a sanitizer build combines them too. In a unity build
+# two files of one target must not both define a file-local name (an anonymous-namespace or static
+# helper or constant): the build fails on it, and a shared or renamed helper fixes it.
+# -DHF_UNITY=OFF compiles every file on its own, which also checks that each includes what it uses.
+option(HF_UNITY "Unity-build the tests and the CLI, and in sanitizer builds the libraries too" ON)
+function(hf_unity target)
+  if(HF_UNITY)
+    set_target_properties(${target} PROPERTIES UNITY_BUILD ON)
+  endif()
+endfunction()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(PNG REQUIRED)
@@ -101,6 +132,17 @@ file(GLOB_RECURSE HF_IO_SRC CONFIGURE_DEPENDS src/io/*.cpp)
 add_library(hf_io STATIC ${HF_IO_SRC})
 target_link_libraries(hf_io PUBLIC hf_core PNG::PNG PRIVATE OpenMP::OpenMP_CXX)
 target_include_directories(hf_io PRIVATE src)
+# libFuzzer's coverage instrumentation (-fsanitize=fuzzer-no-link: edge counters and a callback on
+# every comparison) only where a fuzz target can reach: the parsers of hf_io and hf_core's config
+# reader. The kernels, eval, pipeline, the CLI and the tests are not linked into any fuzz target;
+# instrumented, they compiled slower and ran the sanitizer suites slower for nothing. The
+# synthetic generator (src/io/synthetic/) reads no outside input and no fuzz target calls it.
+if(HF_FUZZ)
+  target_compile_options(hf_core PRIVATE -fsanitize=fuzzer-no-link)
+  target_compile_options(hf_io PRIVATE -fsanitize=fuzzer-no-link)
+  file(GLOB HF_IO_SYNTHETIC_SRC CONFIGURE_DEPENDS src/io/synthetic/*.cpp)
+  set_source_files_properties(${HF_IO_SYNTHETIC_SRC} PROPERTIES COMPILE_OPTIONS -fno-sanitize=fuzzer-no-link)
+endif()
 
 # hf_eval: trajectory and reconstruction scoring, mesh extraction
 file(GLOB_RECURSE HF_EVAL_SRC CONFIGURE_DEPENDS src/eval/*.cpp)
@@ -138,8 +180,19 @@ target_link_libraries(hlsfusion PRIVATE hf_pipeline hf_fpga hf_io hf_eval OpenMP
 # internals (hw counts come through include/hlsfusion/hw_context.hpp; the ctest
 # apps_use_no_kernel_internals checks this).
 target_include_directories(hlsfusion PRIVATE src)
+hf_sanitizer_driver(hlsfusion <CLI/CLI.hpp> <nlohmann/json.hpp>)
+hf_unity(hlsfusion)
+if(HF_SANITIZE OR HF_FUZZ)
+  target_compile_options(hlsfusion PRIVATE -O0)  # see hf_sanitizer_driver
+endif()
 if(CLI11_FOUND)
   target_link_libraries(hlsfusion PRIVATE CLI11::CLI11)
+endif()
+
+if(HF_SANITIZE OR HF_FUZZ)
+  foreach(lib hf_core hf_kernels hf_io hf_eval hf_pipeline hf_fpga)
+    hf_unity(${lib})  # see hf_unity
+  endforeach()
 endif()
 
 if(HF_FUZZ)

@@ -1,6 +1,7 @@
 # libFuzzer targets, one per parser of outside input (issue 12; docs/reliability.md). Built only
-# in a clang build configured with -DHF_FUZZ=ON (scripts/fuzz.sh), which instruments every
-# library with -fsanitize=fuzzer-no-link,address,undefined (top-level CMakeLists.txt).
+# in a clang build configured with -DHF_FUZZ=ON (scripts/fuzz.sh), which instruments everything
+# with ASan + UBSan and the parsers (hf_io, hf_core) with -fsanitize=fuzzer-no-link as well
+# (top-level CMakeLists.txt).
 function(hf_add_fuzzer name src)
   add_executable(fuzz_${name} ${src})
   target_include_directories(fuzz_${name} PRIVATE ${PROJECT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR})

@@ -1,16 +1,21 @@
 #!/usr/bin/env bash
 # The unit and e2e suites under AddressSanitizer + UndefinedBehaviorSanitizer, in a second build
-# folder (build-asan/, -O1 -g): the test executables of the CPU layers (core, kernels, io,
-# eval, pipeline, apps and the CLI they drive), not the csim-heavy hw/fpga ones nor benchmarks.
+# folder (build-asan/, -O1, line tables): the test executables of the CPU layers (core, kernels,
+# io, eval, pipeline, apps and the CLI they drive), not the csim-heavy hw/fpga ones nor benchmarks.
 # With clang the same folder also builds the libFuzzer targets (each replays its seeds as a
-# unit test), and `scripts/sanitize.sh 15` then runs each of them 15 s (scripts/fuzz.sh). Any ASan/UBSan report fails the run.
+# unit test), and `scripts/sanitize.sh 15` then runs each of them 15 s (scripts/fuzz.sh). Any
+# ASan/UBSan report fails the run. What the build costs and why it is set up so:
+# docs/reliability.md, "Cost in CI".
 set -euo pipefail
 cd "$(dirname "$0")/.."
 fuzz_seconds="${1:-}"
+# -O1 and line tables only (file:line and inlined frames in every report, not full debug info:
+# 15 % off each compile); scripts/fuzz.sh configures the same folder the same way.
 compiler=g++
+debug="-O1 -g1"
 fuzz=OFF
-if command -v clang++ > /dev/null; then compiler=clang++; fuzz=ON; fi
-cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_COMPILER="$compiler" -DCMAKE_CXX_FLAGS_DEBUG="-O1 -g" \
+if command -v clang++ > /dev/null; then compiler=clang++; debug="-O1 -gline-tables-only"; fuzz=ON; fi
+cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_COMPILER="$compiler" -DCMAKE_CXX_FLAGS_DEBUG="$debug" \
   -DHF_SANITIZE=ON -DHF_FUZZ="$fuzz" > build-asan.log 2>&1 || { tail -30 build-asan.log; exit 1; }
 targets=(hlsfusion test_kernels test_io test_eval test_pipeline test_apps)
 [ "$fuzz" = ON ] && targets+=(fuzzers)  # their seed-replay ctests run with the unit label
@@ -88,9 +93,11 @@ slow=(
   VolumeFast.ResetEmptiesTheCache
   VolumeFast.StaleCacheIsRebuiltAfterRefIntegrate
 )
-exclude="NOT_BUILT|hls_target|^($(IFS='|'; echo "${slow[*]}"))\$"
+exclude="NOT_BUILT|hls_target|hls_sources_compile_as_cxx14|^($(IFS='|'; echo "${slow[*]}"))\$"
 cd build-asan
 # NOT_BUILT: the placeholders gtest_discover_tests leaves for executables not built here.
+# hls_target_skips_without_vitis and hls_sources_compile_as_cxx14 run scripts (clang -fsyntax-only
+# on the hls sources), nothing built here: the Release suite runs them (the second took 57 s here).
 ctest --output-on-failure -j"$(nproc)" --timeout 900 -L 'unit|e2e' -E "$exclude" ${HF_SANITIZE_CTEST_ARGS:-}
 cd ..
 if [ -n "$fuzz_seconds" ]; then

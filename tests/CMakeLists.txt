@@ -9,6 +9,14 @@ target_compile_definitions(hf_test_support INTERFACE
   HF_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   HF_CLI_PATH="$<TARGET_FILE:hlsfusion>")
 
+# ctest -j starts the tests of the highest COST first. In a build folder with no measured times yet
+# (every CI run) it would otherwise start them in the order they are listed, which put the
+# minutes-long end-to-end runs of pipeline/ (and, under the sanitizers, the CLI runs of apps/) at
+# the end, alone on one core while the other idled: they are listed with a cost, so they start
+# first and the short tests fill the other core beside them.
+set(HF_TEST_FOLDER_COST_pipeline 100)
+set(HF_TEST_FOLDER_COST_apps 50)
+
 # One executable per test folder, linking only the layers that folder tests, labelled by folder.
 function(hf_add_test_folder folder label)
   file(GLOB srcs CONFIGURE_DEPENDS ${folder}/*_test.cpp)
@@ -16,7 +24,13 @@ function(hf_add_test_folder folder label)
     set(target test_${folder})
     add_executable(${target} ${srcs})
     target_link_libraries(${target} PRIVATE hf_test_support GTest::gtest_main OpenMP::OpenMP_CXX ${ARGN})
-    gtest_discover_tests(${target} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60
+    hf_sanitizer_driver(${target} <gtest/gtest.h>)  # sanitizer builds only (top-level CMakeLists.txt)
+    hf_unity(${target})
+    set(cost 0)
+    if(DEFINED HF_TEST_FOLDER_COST_${folder})
+      set(cost ${HF_TEST_FOLDER_COST_${folder}})
+    endif()
+    gtest_discover_tests(${target} PROPERTIES LABELS ${label} COST ${cost} DISCOVERY_TIMEOUT 60
                          WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
   endif()
 endfunction()
@@ -73,7 +87,8 @@ set_tests_properties(hls_target_skips_without_vitis PROPERTIES LABELS unit PASS_
 # What Vitis's front end sees: the designs, tops, src/hw, our csim headers and every hls/ testbench
 # compile with clang++ -std=c++14, C++17 extensions as errors (SKIPPED without clang++).
 add_test(NAME hls_sources_compile_as_cxx14 COMMAND ${PROJECT_SOURCE_DIR}/scripts/check_cxx14.sh)
-set_tests_properties(hls_sources_compile_as_cxx14 PROPERTIES LABELS unit SKIP_REGULAR_EXPRESSION "SKIPPED")
+# COST: 40 s of one core, started early rather than last (see HF_TEST_FOLDER_COST above).
+set_tests_properties(hls_sources_compile_as_cxx14 PROPERTIES LABELS unit SKIP_REGULAR_EXPRESSION "SKIPPED" COST 40)
 # Targets export only include/: the CLI sees src/ for io/ and eval/ alone, never the kernels' or
 # the hw building blocks' internals (grep finds no such include: the test passes on no match).
 add_test(NAME apps_use_no_kernel_internals

@@ -3,7 +3,9 @@
 
 #include <filesystem>
 #include <map>
+#include <memory>
 #include <random>
+#include <vector>
 
 #include "eval/trajectory_error.hpp"
 #include "hlsfusion/pipeline.hpp"
@@ -18,23 +20,33 @@ struct RunResult {
   hw::HwCounters hw_counts;  ///< the pipeline's own hw context after the run
 };
 
-RunResult run_frames(io::Dataset& data, Config cfg, size_t n, Schedule schedule = Schedule::ref) {
-  Pipeline p(cfg, ScheduleTable(schedule));
-  RunResult r;
+/// Runs one pipeline per schedule over the same first `n` frames, each frame read (for the
+/// synthetic sequence: rendered) once and given to every pipeline in turn.
+std::vector<RunResult> run_frames(io::Dataset& data, const Config& cfg, size_t n, const std::vector<Schedule>& schedules) {
+  std::vector<std::unique_ptr<Pipeline>> pipelines;
+  for (const Schedule s : schedules) pipelines.push_back(std::make_unique<Pipeline>(cfg, ScheduleTable(s)));
+  std::vector<RunResult> results(schedules.size());
   for (size_t i = 0; i < n; ++i) {
     const DepthFrame f = data.frame(i);
-    const FrameResult fr = p.process(f);
-    EXPECT_TRUE(fr.pose.allFinite()) << "frame " << i;
-    r.trajectory.push_back({f.timestamp_s, fr.pose.cast<double>()});
-    r.tracked += fr.track.ok;
-    // Frames 0..3 have no model to track against yet (raycast starts at frame 3).
-    if (i >= 4 && fr.track.ran) {
-      ++r.track_attempts_after_bootstrap;
-      r.tracked_after_bootstrap += fr.track.ok;
+    for (size_t k = 0; k < pipelines.size(); ++k) {
+      RunResult& r = results[k];
+      const FrameResult fr = pipelines[k]->process(f);
+      EXPECT_TRUE(fr.pose.allFinite()) << "frame " << i << ", schedule " << schedule_name(schedules[k]);
+      r.trajectory.push_back({f.timestamp_s, fr.pose.cast<double>()});
+      r.tracked += fr.track.ok;
+      // Frames 0..3 have no model to track against yet (raycast starts at frame 3).
+      if (i >= 4 && fr.track.ran) {
+        ++r.track_attempts_after_bootstrap;
+        r.tracked_after_bootstrap += fr.track.ok;
+      }
     }
   }
-  r.hw_counts = p.hw_context().counters;
-  return r;
+  for (size_t k = 0; k < pipelines.size(); ++k) results[k].hw_counts = pipelines[k]->hw_context().counters;
+  return results;
+}
+
+RunResult run_frames(io::Dataset& data, const Config& cfg, size_t n, Schedule schedule = Schedule::ref) {
+  return run_frames(data, cfg, n, std::vector<Schedule>{schedule}).front();
 }
 
 TEST(Pipeline, StaticCameraStaysWithinOneMillimetre) {
@@ -80,14 +92,19 @@ TEST(Pipeline, NoiseFreeShortRunTracksEveryFrame) {
 // (31 mm voxels): beyond it the model itself would be misregistered, and it leaves room for
 // compiler/platform differences in float rounding without hiding a real regression (a broken
 // kernel gives decimetres, see the garbage-frame test).
-const RunResult& default_noisy_run(Schedule schedule) {
+// `schedule`'s run and those of `together` not yet made in this process are made at once, over the
+// same rendered frames (rendering the 240 noisy frames is half of a ref run).
+const RunResult& default_noisy_run(Schedule schedule, const std::vector<Schedule>& together = {}) {
   static std::map<Schedule, RunResult> cache;
-  auto it = cache.find(schedule);
-  if (it == cache.end()) {
+  if (cache.find(schedule) == cache.end()) {
+    std::vector<Schedule> todo{schedule};
+    for (const Schedule s : together)
+      if (s != schedule && cache.find(s) == cache.end()) todo.push_back(s);
     io::SyntheticDataset data(test::synthetic_options(true));
-    it = cache.emplace(schedule, run_frames(data, test::config_for(data.info()), 240, schedule)).first;
+    const std::vector<RunResult> runs = run_frames(data, test::config_for(data.info()), 240, todo);
+    for (size_t k = 0; k < todo.size(); ++k) cache.emplace(todo[k], runs[k]);
   }
-  return it->second;
+  return cache.at(schedule);
 }
 
 double ate_rmse(const RunResult& r) {
@@ -109,7 +126,7 @@ TEST(Pipeline, DefaultNoisyRunStaysUnderTheAteBound) {
 
 // Issue 4: the fast schedule tracks the same frames with ATE within 5 % of ref's.
 TEST(Pipeline, FastScheduleTracksLikeRef) {
-  const RunResult& ref = default_noisy_run(Schedule::ref);
+  const RunResult& ref = default_noisy_run(Schedule::ref, {Schedule::fast});
   const RunResult& fast = default_noisy_run(Schedule::fast);
   EXPECT_EQ(fast.tracked, ref.tracked);
   const double ref_ate = ate_rmse(ref), fast_ate = ate_rmse(fast);
@@ -119,7 +136,7 @@ TEST(Pipeline, FastScheduleTracksLikeRef) {
 // Issue 3: every kernel in hw (C-simulated fixed point) together changes ATE by less than 10 % of
 // ref's and loses no tracked frame.
 TEST(Pipeline, HwScheduleTracksLikeRef) {
-  const RunResult& ref = default_noisy_run(Schedule::ref);
+  const RunResult& ref = default_noisy_run(Schedule::ref, {Schedule::hw});
   const RunResult& hw = default_noisy_run(Schedule::hw);
   EXPECT_GE(hw.tracked, ref.tracked);
   // The counts are the pipeline's own: one mm2m_sample per frame in hw, nothing from ref's run.
