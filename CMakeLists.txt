@@ -61,7 +61,7 @@ endif()
 # CLI's own sources, which only parse flags and call the libraries, are compiled at -O0: the
 # sanitizer build compiles in well under half the time (docs/reliability.md, "Cost in CI"). The
 # libraries and the tests keep CMAKE_CXX_FLAGS_DEBUG's -O1 (scripts/sanitize.sh): the tests'
-# own fixtures (ray-traced frames, Eigen geometry) ran up to 9 times slower at -O0. The Release
+# own fixtures (ray-traced frames, Eigen geometry) ran up to 13 times slower at -O0. The Release
 # build precompiles nothing.
 function(hf_sanitizer_driver target)
   if(HF_SANITIZE OR HF_FUZZ)
