@@ -30,8 +30,8 @@ namespace hf::fast {
 namespace {
 
 constexpr int kRows = 8;  // rows of voxels per parallel task: a whole number of sub-bricks
-constexpr int kSubShift = BrickOccupancy::kSubShift;
-static_assert(kRows % (1 << kSubShift) == 0, "a sub-brick's masks must have a single writer");
+constexpr int kSubBrickShift = BrickOccupancy::kSubShift;
+static_assert(kRows % (1 << kSubBrickShift) == 0, "a sub-brick's masks must have a single writer");
 
 /// Half-open range [lo, hi) of voxel x indices; empty when lo >= hi.
 struct Span {
@@ -141,7 +141,7 @@ struct RowConsts {
 /// Records a voxel's new tsdf in the raycast's empty-space cache (one writer per sub-brick).
 inline void mark_occupied(uint8_t* mask_row, const Voxel& v, int x, int y, int z) {
   if (mask_row && v.tsdf < kSkipTsdfPacked)
-    mask_row[x >> kSubShift] |= static_cast<uint8_t>(brick_subset_bits(x, y, z, kSubShift));
+    mask_row[x >> kSubBrickShift] |= static_cast<uint8_t>(brick_subset_bits(x, y, z, kSubBrickShift));
 }
 
 /// ref's tests and update for voxels [lo, hi) of one (y, z) row, scalar: the pixel of each
@@ -255,7 +255,7 @@ HF_TARGET_AVX2 int update_row_avx2(Voxel* row, const float* px, const float* py,
       while (marks) {
         const int i = __builtin_ctz(marks);
         marks &= marks - 1;
-        mask_row[(x + i) >> kSubShift] |= static_cast<uint8_t>(brick_subset_bits(x + i, y, z, kSubShift));
+        mask_row[(x + i) >> kSubBrickShift] |= static_cast<uint8_t>(brick_subset_bits(x + i, y, z, kSubBrickShift));
       }
     }
   }
@@ -337,7 +337,7 @@ void integrate(Volume& vol, const Image<float>& depth, const Intrinsics& K, cons
 
   Voxel* voxels = vol.voxels.data();
   BrickOccupancy& occ = vol.occupancy;
-  const int ns = (n + (1 << kSubShift) - 1) >> kSubShift;
+  const int ns = (n + (1 << kSubBrickShift) - 1) >> kSubBrickShift;
   // Keep the cache only if it was valid before; a stale one is rescanned by the raycast anyway.
   const bool track_occupancy = occ.masks_valid && occ.sub_bricks == ns &&
                                occ.voxel_masks.size() == static_cast<size_t>(ns) * ns * ns;
@@ -391,7 +391,7 @@ void integrate(Volume& vol, const Image<float>& depth, const Intrinsics& K, cons
               *pz = &s.pz[static_cast<size_t>(r) * n];
         int *iu = &s.iu[static_cast<size_t>(r) * n], *iv = &s.iv[static_cast<size_t>(r) * n];
         Voxel* row = voxels + static_cast<size_t>(z) * n * n + static_cast<size_t>(y) * n;
-        uint8_t* mask_row = masks ? masks + (static_cast<size_t>(z >> kSubShift) * ns + (y >> kSubShift)) * ns : nullptr;
+        uint8_t* mask_row = masks ? masks + (static_cast<size_t>(z >> kSubBrickShift) * ns + (y >> kSubBrickShift)) * ns : nullptr;
         int x0 = sp.lo;
 #if HF_HAVE_AVX2_PATHS
         if (avx2) x0 = update_row_avx2(row, px, py, pz, sp.lo, sp.hi, rc, mask_row, y, z);
