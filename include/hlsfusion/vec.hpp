@@ -3,6 +3,17 @@
 // templated on the scalar (float, double, ap_fixed) so the same equations compile for the
 // ref/fast schedules and for HLS, where Eigen is not available.
 
+// Per-pixel and per-sample math that the fast schedule calls in its inner loops and GCC's
+// heuristics would leave out of line (a call costs up to 60 % there): HF_ALWAYS_INLINE on a
+// function, HF_LAMBDA_INLINE on a lambda (after its parameter list). Nothing for HLS.
+#if defined(__GNUC__) && !defined(__SYNTHESIS__)
+#define HF_ALWAYS_INLINE inline __attribute__((always_inline))
+#define HF_LAMBDA_INLINE __attribute__((always_inline))
+#else
+#define HF_ALWAYS_INLINE inline
+#define HF_LAMBDA_INLINE
+#endif
+
 namespace hf {
 
 template <class T>

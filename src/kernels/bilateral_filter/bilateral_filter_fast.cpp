@@ -18,6 +18,7 @@
 #include "kernels/bilateral_filter/bilateral_filter_math.hpp"
 #include "kernels/fast.hpp"
 #include "kernels/input_checks.hpp"
+#include "kernels/simd_dispatch.hpp"
 
 namespace hf::fast {
 
@@ -36,6 +37,18 @@ void accumulate_run(float* __restrict sum_w, float* __restrict sum_wd, const flo
   for (int k = 0; k < n; ++k) bilateral_accumulate(neighbour[k], centre[k], g_ij, range, sum_w[k], sum_wd[k]);
 }
 
+/// accumulate_run compiled for AVX2 (run-time dispatch, simd_dispatch.hpp): the same loop, eight
+/// pixels per instruction, each lane the same float operations in the same order.
+HF_TARGET_AVX2 void accumulate_run_avx2(float* __restrict sum_w, float* __restrict sum_wd,
+                                        const float* __restrict neighbour, const float* __restrict centre, int n,
+                                        float g_ij, const LutRangeWeight range) {
+#pragma omp simd
+  for (int k = 0; k < n; ++k) bilateral_accumulate(neighbour[k], centre[k], g_ij, range, sum_w[k], sum_wd[k]);
+}
+
+using AccumulateRun = void (*)(float* __restrict, float* __restrict, const float* __restrict,
+                               const float* __restrict, int, float, const LutRangeWeight);
+
 template <int D>
 void filter(Image<float>& out, const Image<float>& in, const BilateralParams& p) {
   constexpr int r = D / 2;
@@ -50,6 +63,7 @@ void filter(Image<float>& out, const Image<float>& in, const BilateralParams& p)
   const int x0 = std::min(r, w), x1 = std::max(w - r, x0);
   const float* src = in.data.data();
   float* dst = out.data.data();
+  const AccumulateRun accumulate = use_avx2() ? accumulate_run_avx2 : accumulate_run;
 #pragma omp parallel for schedule(static) if (static_cast<long long>(w) * h >= kMinParallelPixels)
   for (int y = 0; y < h; ++y) {
     // Rows are clamped to the image here, columns below (border) or not at all (interior).
@@ -61,7 +75,7 @@ void filter(Image<float>& out, const Image<float>& in, const BilateralParams& p)
       float sum_w[kRun] = {}, sum_wd[kRun] = {};
       const float* c = row[r] + xs;
       for (int j = 0; j < D; ++j)
-        for (int i = 0; i < D; ++i) accumulate_run(sum_w, sum_wd, row[j] + xs + i - r, c, n, g[j][i], range);
+        for (int i = 0; i < D; ++i) accumulate(sum_w, sum_wd, row[j] + xs + i - r, c, n, g[j][i], range);
       for (int k = 0; k < n; ++k) o[xs + k] = bilateral_normalise(c[k], sum_w[k], sum_wd[k]);
     }
     float win[D][D];

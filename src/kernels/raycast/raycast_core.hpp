@@ -4,15 +4,8 @@
 // raycast_math.hpp builds the float march of ref and fast on it.
 #include "hlsfusion/vec.hpp"
 
-// The march calls the interpolation ~60 times per ray; GCC's heuristics leave it out of line.
-// HF_LAMBDA_INLINE is the same for a lambda (written after its parameter list).
-#if defined(__GNUC__) && !defined(__SYNTHESIS__)
-#define HF_ALWAYS_INLINE inline __attribute__((always_inline))
-#define HF_LAMBDA_INLINE __attribute__((always_inline))
-#else
-#define HF_ALWAYS_INLINE inline
-#define HF_LAMBDA_INLINE
-#endif
+// The march calls the interpolation ~60 times per ray; GCC's heuristics would leave it out of
+// line (HF_ALWAYS_INLINE, vec.hpp).
 
 namespace hf {
 

@@ -12,7 +12,12 @@
 #include "kernels/fast.hpp"
 #include "kernels/reduce/reduce_math.hpp"
 #include "kernels/reduce/reduce_rows.hpp"
+#include "kernels/simd_dispatch.hpp"
 #include "kernels/track/track_math.hpp"
+
+#if HF_HAVE_AVX2_PATHS
+#include <immintrin.h>
+#endif
 
 namespace hf::fast {
 
@@ -69,6 +74,120 @@ struct ModelMaps {
   return track_associate(valid_normal(n), v, n, f.T, f.view, f.ref_w, f.ref_h, model, f.dist, f.normal_thr, error, J);
 }
 
+#if HF_HAVE_AVX2_PATHS
+/// Lanes of a, b and c permuted by ia, ib, ic, then taken from b where MB has a bit, from c where
+/// MC has one, else from a.
+template <int MB, int MC>
+HF_TARGET_AVX2 inline __m256 pick3(__m256 a, __m256 b, __m256 c, __m256i ia, __m256i ib, __m256i ic) {
+  const __m256 from_a = _mm256_permutevar8x32_ps(a, ia), from_b = _mm256_permutevar8x32_ps(b, ib),
+               from_c = _mm256_permutevar8x32_ps(c, ic);
+  return _mm256_blend_ps(_mm256_blend_ps(from_a, from_b, MB), from_c, MC);
+}
+
+/// Eight consecutive Vec3f (24 floats from p, in a, b, c) as three vectors of x, y and z: element
+/// k of x is float 3k, of y 3k + 1, of z 3k + 2.
+HF_TARGET_AVX2 inline void load_soa8(const Vec3f* p, __m256& x, __m256& y, __m256& z) {
+  const float* f = &p->x;
+  const __m256 a = _mm256_loadu_ps(f), b = _mm256_loadu_ps(f + 8), c = _mm256_loadu_ps(f + 16);
+  x = pick3<0x38, 0xC0>(a, b, c, _mm256_setr_epi32(0, 3, 6, 0, 0, 0, 0, 0), _mm256_setr_epi32(0, 0, 0, 1, 4, 7, 0, 0),
+                        _mm256_setr_epi32(0, 0, 0, 0, 0, 0, 2, 5));
+  y = pick3<0x18, 0xE0>(a, b, c, _mm256_setr_epi32(1, 4, 7, 0, 0, 0, 0, 0), _mm256_setr_epi32(0, 0, 0, 2, 5, 0, 0, 0),
+                        _mm256_setr_epi32(0, 0, 0, 0, 0, 0, 3, 6));
+  z = pick3<0x1C, 0xE0>(a, b, c, _mm256_setr_epi32(2, 5, 0, 0, 0, 0, 0, 0), _mm256_setr_epi32(0, 0, 0, 3, 6, 0, 0, 0),
+                        _mm256_setr_epi32(0, 0, 0, 0, 0, 1, 4, 7));
+}
+
+/// a r0 + b r1 + c r2 + t, in transform()'s order (no contraction).
+HF_TARGET_AVX2 inline __m256 affine_row(const float (&r)[3], float t, __m256 a, __m256 b, __m256 c) {
+  const __m256 s = _mm256_add_ps(_mm256_add_ps(_mm256_mul_ps(_mm256_set1_ps(r[0]), a), _mm256_mul_ps(_mm256_set1_ps(r[1]), b)),
+                                 _mm256_mul_ps(_mm256_set1_ps(r[2]), c));
+  return _mm256_add_ps(s, _mm256_set1_ps(t));
+}
+HF_TARGET_AVX2 inline __m256 linear_row(const float (&r)[3], __m256 a, __m256 b, __m256 c) {
+  return _mm256_add_ps(_mm256_add_ps(_mm256_mul_ps(_mm256_set1_ps(r[0]), a), _mm256_mul_ps(_mm256_set1_ps(r[1]), b)),
+                       _mm256_mul_ps(_mm256_set1_ps(r[2]), c));
+}
+HF_TARGET_AVX2 inline __m256 dot8(__m256 ax, __m256 ay, __m256 az, __m256 bx, __m256 by, __m256 bz) {
+  return _mm256_add_ps(_mm256_add_ps(_mm256_mul_ps(ax, bx), _mm256_mul_ps(ay, by)), _mm256_mul_ps(az, bz));
+}
+
+/// track_pixel for pixels [0, 8k) of a row, eight at a time with AVX2, results handed to the row's
+/// sums in x order (inliers and failures as the scalar loop hands them over). Every lane runs
+/// track_associate's operations on its operands in its order: identical codes, errors and J.
+/// Returns the first x left for the scalar loop.
+HF_TARGET_AVX2 int track_row_avx2(const TrackFrame& f, const Vec3f* v, const Vec3f* n, int w,
+                                  fast_detail::RowSums& r) {
+  const __m256 invalid = _mm256_set1_ps(kInvalidNormal), zero = _mm256_setzero_ps(), half = _mm256_set1_ps(0.5f),
+               max_u = _mm256_set1_ps(static_cast<float>(f.ref_w - 1)),
+               max_v = _mm256_set1_ps(static_cast<float>(f.ref_h - 1)),
+               dist2 = _mm256_set1_ps(f.dist * f.dist), normal_thr = _mm256_set1_ps(f.normal_thr);
+  const __m256i ref_w = _mm256_set1_epi32(f.ref_w), three = _mm256_set1_epi32(3);
+  const float* ref_v = &f.ref_vertex->x;
+  const float* ref_n = &f.ref_normal->x;
+  alignas(32) float e[8], J[6][8];
+  alignas(32) int code[8];
+  int x = 0;
+  for (; x + 8 <= w; x += 8) {
+    __m256 vx, vy, vz, nx, ny, nz;
+    load_soa8(v + x, vx, vy, vz);
+    load_soa8(n + x, nx, ny, nz);
+    const __m256 has_input = _mm256_cmp_ps(nx, invalid, _CMP_NEQ_UQ);
+    // p = T v; q = view p; u = q.x / q.z + 1/2, v = q.y / q.z + 1/2 (track_project).
+    const __m256 px = affine_row(f.T.r[0], f.T.t[0], vx, vy, vz), py = affine_row(f.T.r[1], f.T.t[1], vx, vy, vz),
+                 pz = affine_row(f.T.r[2], f.T.t[2], vx, vy, vz);
+    const __m256 qx = affine_row(f.view.r[0], f.view.t[0], px, py, pz),
+                 qy = affine_row(f.view.r[1], f.view.t[1], px, py, pz),
+                 qz = affine_row(f.view.r[2], f.view.t[2], px, py, pz);
+    const __m256 u = _mm256_add_ps(_mm256_div_ps(qx, qz), half), vv = _mm256_add_ps(_mm256_div_ps(qy, qz), half);
+    __m256 inside = _mm256_and_ps(_mm256_cmp_ps(qz, zero, _CMP_GT_OQ), _mm256_cmp_ps(u, zero, _CMP_GE_OQ));
+    inside = _mm256_and_ps(inside, _mm256_cmp_ps(u, max_u, _CMP_LE_OQ));
+    inside = _mm256_and_ps(inside, _mm256_cmp_ps(vv, zero, _CMP_GE_OQ));
+    inside = _mm256_and_ps(inside, _mm256_cmp_ps(vv, max_v, _CMP_LE_OQ));
+    inside = _mm256_and_ps(inside, has_input);
+    // The model pixel (int) u, (int) v of the lanes inside; the others read pixel 0, unused.
+    const __m256i iu = _mm256_cvttps_epi32(_mm256_and_ps(u, inside)), iv = _mm256_cvttps_epi32(_mm256_and_ps(vv, inside));
+    const __m256i at = _mm256_mullo_epi32(_mm256_add_epi32(_mm256_mullo_epi32(iv, ref_w), iu), three);
+    const __m256 rnx = _mm256_i32gather_ps(ref_n, at, 4), rny = _mm256_i32gather_ps(ref_n + 1, at, 4),
+                 rnz = _mm256_i32gather_ps(ref_n + 2, at, 4);
+    const __m256 has_model = _mm256_and_ps(inside, _mm256_cmp_ps(rnx, invalid, _CMP_NEQ_UQ));
+    const __m256 rvx = _mm256_i32gather_ps(ref_v, at, 4), rvy = _mm256_i32gather_ps(ref_v + 1, at, 4),
+                 rvz = _mm256_i32gather_ps(ref_v + 2, at, 4);
+    // track_residual: diff = v_ref - p; |diff|^2 > d^2 -> -4; R n . n_ref < thr -> -5; else e, J.
+    const __m256 dx = _mm256_sub_ps(rvx, px), dy = _mm256_sub_ps(rvy, py), dz = _mm256_sub_ps(rvz, pz);
+    const __m256 too_far = _mm256_cmp_ps(dot8(dx, dy, dz, dx, dy, dz), dist2, _CMP_GT_OQ);
+    const __m256 wx = linear_row(f.T.r[0], nx, ny, nz), wy = linear_row(f.T.r[1], nx, ny, nz),
+                 wz = linear_row(f.T.r[2], nx, ny, nz);
+    const __m256 mismatch = _mm256_cmp_ps(dot8(wx, wy, wz, rnx, rny, rnz), normal_thr, _CMP_LT_OQ);
+    // Codes by precedence: -1, -2, -3, -4, -5, else 1.
+    __m256i c = _mm256_set1_epi32(kTrackInlier);
+    c = _mm256_blendv_epi8(c, _mm256_set1_epi32(kTrackNormalMismatch), _mm256_castps_si256(mismatch));
+    c = _mm256_blendv_epi8(c, _mm256_set1_epi32(kTrackTooFar), _mm256_castps_si256(too_far));
+    c = _mm256_blendv_epi8(c, _mm256_set1_epi32(kTrackNoModel), _mm256_castps_si256(_mm256_andnot_ps(has_model, inside)));
+    c = _mm256_blendv_epi8(c, _mm256_set1_epi32(kTrackOutsideImage),
+                           _mm256_castps_si256(_mm256_andnot_ps(inside, has_input)));
+    c = _mm256_blendv_epi8(c, _mm256_set1_epi32(kTrackNoInput), _mm256_castps_si256(_mm256_xor_ps(
+                                                                    has_input, _mm256_castsi256_ps(_mm256_set1_epi32(-1)))));
+    _mm256_store_si256(reinterpret_cast<__m256i*>(code), c);
+    _mm256_store_ps(e, dot8(rnx, rny, rnz, dx, dy, dz));
+    _mm256_store_ps(J[0], rnx);
+    _mm256_store_ps(J[1], rny);
+    _mm256_store_ps(J[2], rnz);
+    _mm256_store_ps(J[3], _mm256_sub_ps(_mm256_mul_ps(py, rnz), _mm256_mul_ps(pz, rny)));
+    _mm256_store_ps(J[4], _mm256_sub_ps(_mm256_mul_ps(pz, rnx), _mm256_mul_ps(px, rnz)));
+    _mm256_store_ps(J[5], _mm256_sub_ps(_mm256_mul_ps(px, rny), _mm256_mul_ps(py, rnx)));
+    for (int k = 0; k < 8; ++k) {
+      if (code[k] == kTrackInlier) {
+        const float jk[6] = {J[0][k], J[1][k], J[2][k], J[3][k], J[4][k], J[5][k]};
+        r.add_inlier(e[k], jk);
+      } else {
+        r.add_failure(code[k]);
+      }
+    }
+  }
+  return x;
+}
+#endif
+
 }  // namespace
 
 void track(Image<TrackData>& out, const Image<Vec3f>& vertex, const Image<Vec3f>& normal,
@@ -97,6 +216,7 @@ void track_reduce(ReduceSums& out, const Image<Vec3f>& vertex, const Image<Vec3f
                   const Pose& ref_pose, const Intrinsics& ref_K, const TrackParams& p) {
   const TrackFrame f = make_frame(vertex, normal, ref_vertex, ref_normal, pose, ref_pose, ref_K, p, "track_reduce");
   const int w = vertex.width, h = vertex.height;
+  const bool avx2 = use_avx2() && !ref_vertex.empty();
   double* rows = fast_detail::thread_row_sums(h);
   // Each row's sums land in its own slot, so any schedule gives the same result; dynamic lets a
   // thread that was descheduled by another process fall behind without stalling the other.
@@ -105,7 +225,11 @@ void track_reduce(ReduceSums& out, const Image<Vec3f>& vertex, const Image<Vec3f
     const Vec3f* v = &vertex.data[static_cast<size_t>(y) * w];
     const Vec3f* n = &normal.data[static_cast<size_t>(y) * w];
     fast_detail::RowSums r = fast_detail::begin_row(w);
-    for (int x = 0; x < w; ++x) {
+    int x = 0;
+#if HF_HAVE_AVX2_PATHS
+    if (avx2) x = track_row_avx2(f, v, n, w, r);
+#endif
+    for (; x < w; ++x) {
       float e, J[6];
       const int code = track_pixel(f, v[x], n[x], e, J);
       if (code == kTrackInlier) r.add_inlier(e, J);

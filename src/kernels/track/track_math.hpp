@@ -59,7 +59,7 @@ inline int track_residual(const Vec3<T>& p_world, const Vec3<T>& n_world, const 
 /// scalar of the transform and the residual; the model accessor decides storage, windows and
 /// conversions (ref and fast read images; the hw design reads its scratchpad and may miss).
 template <class T, class P, class Model>
-inline int track_associate(bool input_valid, const Vec3<T>& vertex, const Vec3<T>& normal, const Rigid<T>& pose,
+HF_ALWAYS_INLINE int track_associate(bool input_valid, const Vec3<T>& vertex, const Vec3<T>& normal, const Rigid<T>& pose,
                            const Rigid<P>& view, int ref_w, int ref_h, Model& model, T dist_threshold,
                            T normal_threshold, T& error, T (&J)[6]) {
   if (!input_valid) return kTrackNoInput;

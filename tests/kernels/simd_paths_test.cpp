@@ -1,0 +1,92 @@
+// The fast schedule's AVX2 paths (run-time dispatch, kernels/simd_dispatch.hpp) against its
+// SSE / scalar paths on the same real inputs: bit for bit the same outputs, so that one binary
+// gives identical results on x86-64-v2 and x86-64-v3 machines (integrate's voxels are compared
+// in volume_fast_test.cpp). On a CPU without AVX2 only one path exists and the tests skip.
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include "hlsfusion/config.hpp"
+#include "hlsfusion/kernels.hpp"
+#include "kernels/fast.hpp"
+#include "kernels/simd_dispatch.hpp"
+#include "support/depth_sequence.hpp"
+#include "support/synthetic_fixture.hpp"
+#include "support/tracking_frames.hpp"
+
+namespace hf::test {
+namespace {
+
+template <class T>
+bool same_bytes(const std::vector<T>& a, const std::vector<T>& b) {
+  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0;
+}
+
+/// Runs f() with the AVX2 paths allowed, then forbidden; restores them.
+template <class F>
+void both_paths(F f) {
+  fast::set_avx2_allowed(true);
+  f(true);
+  fast::set_avx2_allowed(false);
+  f(false);
+  fast::set_avx2_allowed(true);
+}
+
+class SimdPaths : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    if (!fast::cpu_has_avx2()) GTEST_SKIP() << "this CPU has no AVX2: only the SSE path runs";
+  }
+  static const std::vector<TrackFramePair>& pairs() {
+    static const std::vector<TrackFramePair> p = make_track_pairs(true, {0, 300, 600}, 1);
+    return p;
+  }
+  static const DepthSequence& sequence() {
+    static const DepthSequence seq = make_depth_sequence(true, 3, 40, 8.0f);
+    return seq;
+  }
+};
+
+TEST_F(SimdPaths, BilateralFilterSameBits) {
+  for (const Image<float>& d : sequence().depth) {
+    Image<float> out[2];
+    both_paths([&](bool avx2) { bilateral_filter(out[avx2], d, BilateralParams{}, Schedule::fast); });
+    EXPECT_TRUE(same_bytes(out[0].data, out[1].data));
+  }
+}
+
+TEST_F(SimdPaths, TrackReduceSameSums) {
+  for (const TrackFramePair& fp : pairs()) {
+    for (int l = 0; l < 3; ++l) {
+      for (const Pose& pose : fp.poses()) {
+        ReduceSums s[2];
+        Image<TrackData> scratch;
+        both_paths([&](bool avx2) {
+          track_reduce(s[avx2], scratch, fp.level[l].vertex, fp.level[l].normal, fp.model_vertex, fp.model_normal,
+                       pose, fp.model_pose, fp.K, TrackParams{}, Schedule::fast);
+        });
+        EXPECT_EQ(std::memcmp(s[0].v.data(), s[1].v.data(), sizeof s[0].v), 0) << "frame " << fp.index << " level " << l;
+        EXPECT_GT(s[0].inliers(), 100) << "frame " << fp.index << " level " << l;
+      }
+    }
+  }
+}
+
+TEST_F(SimdPaths, RaycastSameMaps) {
+  const DepthSequence& seq = sequence();
+  Volume vol(256, 8.0f);
+  for (size_t i = 0; i < seq.depth.size(); ++i) integrate(vol, seq.depth[i], seq.K, seq.pose[i], {}, Schedule::fast);
+  for (const Pose& pose : seq.pose) {
+    Image<Vec3f> v[2], n[2];
+    both_paths([&](bool avx2) {
+      raycast(v[avx2], n[avx2], seq.depth[0].width, seq.depth[0].height, vol, seq.K, pose, {}, Schedule::fast);
+    });
+    EXPECT_TRUE(same_bytes(v[0].data, v[1].data));
+    EXPECT_TRUE(same_bytes(n[0].data, n[1].data));
+  }
+}
+
+}  // namespace
+}  // namespace hf::test
