@@ -25,8 +25,8 @@ void add_run_command(CLI::App& app, RunOptions& o) {
   app.add_option("--volume-size", o.volume_size, "Volume side in metres (default 8)");
   app.add_option("--init-pose", o.init_pose,
                  "Camera start X,Y,Z as fractions of the volume size (SLAMBench -p, default 0.5,0.5,0), or 'auto'");
-  app.add_option("--tracking-rate", o.tracking_rate, "Track every Nth frame (default 2)");
-  app.add_option("--integration-rate", o.integration_rate, "Integrate every Nth frame (default 2)");
+  app.add_option("--tracking-rate", o.tracking_rate, "Track every Nth frame (default 1)");
+  app.add_option("--integration-rate", o.integration_rate, "Integrate every Nth frame (default 1)");
   app.add_option("--mu", o.mu, "TSDF truncation distance in metres (default 0.1)");
   app.add_option("--schedule", o.schedule, "Kernel schedule for every kernel: ref, fast or hw")->capture_default_str();
   app.add_option("--hw", o.hw,
@@ -42,9 +42,12 @@ void add_run_command(CLI::App& app, RunOptions& o) {
 
 namespace {
 
-/// defaults < config file < dataset's own (size, camera) < flags.
+/// defaults < config file < dataset's own (size, camera) < flags. run's defaults are Config's
+/// but for the rates: it tracks and integrates every frame (SLAMBench's default tracking rate; at
+/// the thesis's rate 2 the synthetic default's ATE is 2.3x worse), in real time on two cores.
 Config build_config(const RunOptions& o, const CLI::App& sub, const io::DatasetInfo& info, bool& init_pose_given) {
   Config cfg;
+  cfg.tracking_rate = cfg.integration_rate = 1;
   init_pose_given = false;
   if (!o.config_file.empty()) {
     load_config_file(o.config_file, cfg);

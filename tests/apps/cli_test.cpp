@@ -104,15 +104,34 @@ TEST_F(Cli, BadConfigFilesAreNamed) {
 }
 
 TEST_F(Cli, ConfigFileValuesAreUsedAndFlagsOverrideThem) {
-  std::ofstream(path("c.json")) << "{\"volume_resolution\": 32, \"mu_m\": 0.2, \"tracking_rate\": 1}";
+  std::ofstream(path("c.json")) << "{\"volume_resolution\": 32, \"mu_m\": 0.2, \"tracking_rate\": 3}";
   const Result r = hlsfusion("run --synthetic --frames 3 --no-renders --out " + path("o") + small() +
                              " --config " + path("c.json") + " --mu 0.15");
   ASSERT_EQ(r.status, 0) << r.output;
   std::ifstream in(path("o/summary.json"));
   const auto j = nlohmann::json::parse(in);
   EXPECT_EQ(j["config"]["volume_resolution"], 64);  // flag beats file
-  EXPECT_EQ(j["config"]["tracking_rate"], 1);       // file beats default
+  EXPECT_EQ(j["config"]["tracking_rate"], 3);       // file beats default
+  EXPECT_EQ(j["config"]["integration_rate"], 1);    // run's own default
   EXPECT_FLOAT_EQ(j["config"]["mu_m"].get<float>(), 0.15f);
+}
+
+// run tracks and integrates every frame unless told otherwise (issue 11); the flags still set
+// the SLAMBench thesis configuration's rate 2.
+TEST_F(Cli, RunTracksAndIntegratesEveryFrameByDefault) {
+  const Result r = hlsfusion("run --synthetic --frames 6 --no-renders --out " + path("o") + small());
+  ASSERT_EQ(r.status, 0) << r.output;
+  std::ifstream in(path("o/summary.json"));
+  const auto j = nlohmann::json::parse(in);
+  EXPECT_EQ(j["config"]["tracking_rate"], 1);
+  EXPECT_EQ(j["config"]["integration_rate"], 1);
+  const Result r2 = hlsfusion("run --synthetic --frames 6 --no-renders --tracking-rate 2 --integration-rate 2 --out " +
+                              path("o2") + small());
+  ASSERT_EQ(r2.status, 0) << r2.output;
+  std::ifstream in2(path("o2/summary.json"));
+  const auto j2 = nlohmann::json::parse(in2);
+  EXPECT_EQ(j2["config"]["tracking_rate"], 2);
+  EXPECT_EQ(j2["config"]["integration_rate"], 2);
 }
 
 TEST_F(Cli, SyntheticRunWritesEveryOutput) {
