@@ -5,6 +5,8 @@
 // around it in a few float operations. Every sample that is interpolated is ref's sample at
 // ref's t, computed with SSE4.1 by ref's own operations (raycast_simd.hpp), so the maps equal
 // ref's bit for bit; only the work differs.
+#include <Eigen/Dense>
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <limits>
@@ -206,6 +208,89 @@ struct RayAxis {
   }
 };
 
+/// Per 8x8-pixel tile of the image, a ray parameter below which no sample of any ray through the
+/// tile lies in a brick of cells that may read a voxel near a surface (occupancy distance 0): the
+/// occupied sub-bricks' boxes, seen from the camera, projected and z-buffered by their nearest depth.
+/// A ray's parameter is its sample's camera depth (the direction has camera z = 1), so every
+/// sample with t below its tile's bound lies outside all those bricks and is vouched for. Boxes
+/// are the positions whose (clamped) cell lies in the brick, widened by 1 % of a voxel; bounds
+/// are lowered by 1e-4 m + 1e-5 t, far more than the float error of a sample's position.
+class TileBounds {
+ public:
+  static constexpr int kTile = 8;
+
+  /// Fills the bounds for a width x height image seen from `pose` with intrinsics K.
+  void build(const Volume& vol, const Intrinsics& K, const Pose& pose, int width, int height, float near_m) {
+    tw_ = (width + kTile - 1) / kTile;
+    th_ = (height + kTile - 1) / kTile;
+    bound_.assign(static_cast<size_t>(tw_) * th_, kInf);
+    const BrickOccupancy& occ = vol.occupancy;
+    const int nb = occ.bricks, n = vol.resolution;
+    const double v = static_cast<double>(vol.size_m) / n;
+    const Eigen::Matrix4d to_cam = pose.cast<double>().inverse();
+    const Eigen::Matrix3d R = to_cam.topLeftCorner<3, 3>(), A = R.cwiseAbs();
+    const Eigen::Vector3d t = to_cam.topRightCorner<3, 1>();
+    if (!R.allFinite() || !t.allFinite()) return;  // no bounds: every ray marches as before
+    // Sub-brick s of cells covers positions [(4 s + 1/2) v, (4 s + 4 + 1/2) v) per axis, and the
+    // outermost ones also what the cell index clamps to them (up to the volume's faces).
+    const int ns = occ.sub_bricks;
+    auto lo_edge = [&](int s) { return s == 0 ? -0.01 * v : (kSub * s + 0.49) * v; };
+    auto hi_edge = [&](int s) { return s >= ns - 1 ? (n + 0.01) * v : (kSub * s + kSub + 0.51) * v; };
+    for (int bz = 0; bz < nb; ++bz) {
+      for (int by = 0; by < nb; ++by) {
+        const size_t row = (static_cast<size_t>(bz) * nb + by) * nb;
+        for (int bx = 0; bx < nb; ++bx) {
+          if (occ.distance[row + bx] != 0) continue;
+          for (unsigned bits = occ.sub_cells[row + bx]; bits; bits &= bits - 1) {
+            const int k = __builtin_ctz(bits);
+            const int sx = 2 * bx + (k & 1), sy = 2 * by + (k >> 1 & 1), sz = 2 * bz + (k >> 2 & 1);
+            rasterize(Eigen::Vector3d(lo_edge(sx), lo_edge(sy), lo_edge(sz)),
+                      Eigen::Vector3d(hi_edge(sx), hi_edge(sy), hi_edge(sz)), R, A, t, K, width, height, near_m);
+          }
+        }
+      }
+    }
+  }
+
+  /// Lowers the bounds of the tiles the box [lo, hi] (volume metres) may cover to its nearest
+  /// camera depth; R, A = |R|, t: the world-to-camera transform.
+  void rasterize(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi, const Eigen::Matrix3d& R,
+                 const Eigen::Matrix3d& A, const Eigen::Vector3d& t, const Intrinsics& K, int width, int height,
+                 float near_m) {
+    const Eigen::Vector3d c = R * (0.5 * (lo + hi)) + t, h = A * (0.5 * (hi - lo));
+    const double z0 = c.z() - h.z(), z1 = c.z() + h.z();
+    if (z1 < 0.5 * near_m) return;  // wholly nearer than any sample (t >= near)
+    int u0 = 0, u1 = tw_ - 1, v0 = 0, v1 = th_ - 1;
+    if (z0 > 1e-3) {
+      // The box's pixel rectangle: extremes of f x / z + c over its corners (z > 0).
+      const double xs[2] = {c.x() - h.x(), c.x() + h.x()}, ys[2] = {c.y() - h.y(), c.y() + h.y()}, zs[2] = {z0, z1};
+      double pu0 = kInf, pu1 = -kInf, pv0 = kInf, pv1 = -kInf;
+      for (double z : zs) {
+        for (double x : xs) pu0 = std::min(pu0, K.fx * x / z + K.cx), pu1 = std::max(pu1, K.fx * x / z + K.cx);
+        for (double y : ys) pv0 = std::min(pv0, K.fy * y / z + K.cy), pv1 = std::max(pv1, K.fy * y / z + K.cy);
+      }
+      if (pu1 < -1 || pv1 < -1 || pu0 > width || pv0 > height) return;  // outside the image
+      u0 = std::max(0, static_cast<int>(std::floor(pu0 - 1)) / kTile);
+      u1 = std::min(tw_ - 1, static_cast<int>(std::ceil(std::min<double>(pu1 + 1, width))) / kTile);
+      v0 = std::max(0, static_cast<int>(std::floor(pv0 - 1)) / kTile);
+      v1 = std::min(th_ - 1, static_cast<int>(std::ceil(std::min<double>(pv1 + 1, height))) / kTile);
+    }
+    const double b = z0 - 1e-4 - 1e-5 * std::fabs(z0);
+    for (int ty = v0; ty <= v1; ++ty)
+      for (int tx = u0; tx <= u1; ++tx) {
+        double& dst = bound_[static_cast<size_t>(ty) * tw_ + tx];
+        dst = std::min(dst, b);
+      }
+  }
+
+  /// The bound for pixel (x, y): samples with t below it are vouched for.
+  double at(int x, int y) const { return bound_[static_cast<size_t>(y / kTile) * tw_ + x / kTile]; }
+
+ private:
+  int tw_ = 0, th_ = 0;
+  std::vector<double> bound_;
+};
+
 }  // namespace
 
 void raycast(Image<Vec3f>& vertex, Image<Vec3f>& normal, int width, int height, const Volume& vol,
@@ -214,6 +299,9 @@ void raycast(Image<Vec3f>& vertex, Image<Vec3f>& normal, int width, int height, 
   vertex.resize(width, height);
   normal.resize(width, height);
   update_occupancy(vol);
+  static thread_local TileBounds tile_cache;  // the calling thread's; read by the workers below
+  const TileBounds& tiles = tile_cache;
+  tile_cache.build(vol, K, pose, width, height, p.near_m);
   const int n = vol.resolution, nb = vol.occupancy.bricks;
   const uint8_t* distance = vol.occupancy.distance.data();
   const uint8_t* sub_cells = vol.occupancy.sub_cells.data();
@@ -240,7 +328,9 @@ void raycast(Image<Vec3f>& vertex, Image<Vec3f>& normal, int width, int height, 
         return static_cast<int>(s < max_cell ? s : max_cell);
       };
       // Returns how far the samples from t on are vouched for (see raycast_march_skipping).
+      const double tile_bound = tiles.at(x, y);
       auto far = [&](float t) HF_LAMBDA_INLINE -> double {
+        if (t < tile_bound) return tile_bound;  // nearer than every occupied brick in view
         const Vec3f q = origin + dir * t;
         const int cx = cell(q.x * inv_voxel - 0.5f), cy = cell(q.y * inv_voxel - 0.5f),
                   cz = cell(q.z * inv_voxel - 0.5f);
