@@ -17,6 +17,11 @@
 #include "kernels/raycast/raycast_math.hpp"
 #include "kernels/raycast/raycast_simd.hpp"
 #include "kernels/input_checks.hpp"
+#include "kernels/simd_dispatch.hpp"
+
+#if HF_HAVE_AVX2_PATHS
+#include <immintrin.h>
+#endif
 
 namespace hf::fast {
 namespace {
@@ -187,6 +192,7 @@ struct RayAxis {
   double k0 = 0, k1 = 0, km = 0;
   bool moves = false, up = false;  // d != 0 (else the coordinate stays the sample's), d > 0
 
+  RayAxis() = default;
   RayAxis(float o, float d, double voxel) {
     constexpr double kMargin = 0.01;  // voxels
     moves = d != 0;
@@ -291,6 +297,346 @@ class TileBounds {
   std::vector<double> bound_;
 };
 
+/// What every ray of one call reads: the volume, its empty-space cache, the camera centre, the
+/// steps. Shared by the scalar march and the AVX2 packet march.
+struct MarchContext {
+  const Voxel* vox;
+  int n, nb;
+  const uint8_t* distance;
+  const uint8_t* sub_cells;
+  float voxel, inv_voxel, max_cell;
+  double voxel_d;  ///< the voxel pitch the cell index uses
+  Vec3f origin;
+  float fine, coarse;
+
+  HF_ALWAYS_INLINE float interp(const Vec3f& q) const { return voxel_interp(vox, n, inv_voxel, q); }
+  /// The cell coordinate exactly as volume_interp clamps it: floor(s) clamped to [0, n - 1]
+  /// equals the truncation of s clamped to [0, n - 1] (they differ only below 0).
+  HF_ALWAYS_INLINE int cell(float s) const {
+    s = s > 0 ? s : 0;  // also maps NaN to 0
+    return static_cast<int>(s < max_cell ? s : max_cell);
+  }
+};
+
+/// One ray's far(t) for raycast_march_skipping: how far the samples from t on are vouched for.
+struct RayFar {
+  const MarchContext& c;
+  Vec3f dir;
+  double tile_bound;
+  // The ray's axes for the cube skips, set up on the first one (most rays take none).
+  mutable RayAxis ax, ay, az;
+  mutable bool axes = false;
+
+  RayFar(const MarchContext& context, const Vec3f& direction, double bound)
+      : c(context), dir(direction), tile_bound(bound) {}
+
+  HF_ALWAYS_INLINE double operator()(float t) const {
+    if (t < tile_bound) return tile_bound;  // nearer than every occupied sub-brick in view
+    const Vec3f q = c.origin + dir * t;
+    const int cx = c.cell(q.x * c.inv_voxel - 0.5f), cy = c.cell(q.y * c.inv_voxel - 0.5f),
+              cz = c.cell(q.z * c.inv_voxel - 0.5f);
+    const int bx = cx >> kShift, by = cy >> kShift, bz = cz >> kShift;
+    const size_t bi = (static_cast<size_t>(bz) * c.nb + by) * c.nb + bx;
+    if (const int r = c.distance[bi] - 1; r >= 1) {
+      const double vouched = cube(t, bx, by, bz, r);
+      if (vouched > t) return vouched;  // else within the margin of a face: test this sample
+    }
+    // Near a surface: this sample alone, by its sub-brick of cells.
+    const int bit = ((cx >> kSubShift) & 1) | ((cy >> kSubShift) & 1) << 1 | ((cz >> kSubShift) & 1) << 2;
+    if (c.sub_cells[bi] >> bit & 1) return -kInf;  // may read a voxel near a surface: evaluate
+    return just_above(t);
+  }
+  /// The cube of bricks [b - r, b + r]^3 is empty: the end of the ray's stretch inside it when
+  /// t lies in that stretch, else -inf. b - r may be negative: multiply, since a left shift of a
+  /// negative int is undefined.
+  double cube(float t, int bx, int by, int bz, int r) const {
+    if (!axes) {
+      ax = RayAxis(c.origin.x, dir.x, c.voxel_d), ay = RayAxis(c.origin.y, dir.y, c.voxel_d);
+      az = RayAxis(c.origin.z, dir.z, c.voxel_d);
+      axes = true;
+    }
+    constexpr int kBrick = 1 << kShift;
+    const int nb = c.nb;
+    double t_lo = -kInf, t_hi = kInf;
+    ax.narrow((bx - r) * kBrick, (bx + r + 1) * kBrick, bx - r <= 0, bx + r >= nb - 1, t_lo, t_hi);
+    ay.narrow((by - r) * kBrick, (by + r + 1) * kBrick, by - r <= 0, by + r >= nb - 1, t_lo, t_hi);
+    az.narrow((bz - r) * kBrick, (bz + r + 1) * kBrick, bz - r <= 0, bz + r >= nb - 1, t_lo, t_hi);
+    return t >= t_lo && t_hi > t ? t_hi : -kInf;
+  }
+  /// A vouch for the sample at t alone.
+  static double just_above(float t) {
+    return static_cast<double>(t) + (std::fabs(static_cast<double>(t)) + 1.0) * 1e-12;
+  }
+};
+
+/// The vertex and normal of a ray's hit at t (raycast_surface, the gradient's samples in SIMD).
+HF_ALWAYS_INLINE void surface_at(const MarchContext& c, const Vec3f& dir, float t, Vec3f& vertex, Vec3f& normal) {
+  vertex = c.origin + dir * t;
+  surface_normal(central_gradient([&c](const Vec3f& q) HF_LAMBDA_INLINE { return c.interp(q); }, c.voxel, vertex),
+                 normal);
+}
+
+#if HF_HAVE_AVX2_PATHS
+// Helpers of the AVX2 paths (lambdas would not inherit the target).
+/// Lanes with 0 <= i < last as unsigned compares (cvttps gives INT_MIN for NaN).
+HF_TARGET_AVX2 inline __m256i below_last(__m256i i, __m256i last) {
+  const __m256i bias = _mm256_set1_epi32(INT32_MIN);
+  return _mm256_cmpgt_epi32(_mm256_xor_si256(last, bias), _mm256_xor_si256(i, bias));
+}
+/// The packed tsdf at base + offset of the lanes of `lanes`, as voxel_interp's floats.
+HF_TARGET_AVX2 inline __m256 tsdf_corner(const int* v, int offset, __m256i base, __m256i lanes) {
+  const __m256i w = _mm256_mask_i32gather_epi32(_mm256_setzero_si256(), v + offset, base, lanes, 4);
+  return _mm256_mul_ps(_mm256_cvtepi32_ps(_mm256_srai_epi32(_mm256_slli_epi32(w, 16), 16)),
+                       _mm256_set1_ps(1.0f / Voxel::kScale));
+}
+/// a + (b - a) t, trilinear()'s lerp.
+HF_TARGET_AVX2 inline __m256 lerp8(__m256 a, __m256 b, __m256 t) {
+  return _mm256_add_ps(a, _mm256_mul_ps(_mm256_sub_ps(b, a), t));
+}
+
+/// voxel_interp for eight points at once (lanes of `todo`), with AVX2: each lane the same
+/// operations on the same operands in the same order as voxel_interp's SSE path (and so as
+/// volume_interp). Lanes whose cell touches the volume's faces (or NaN) use voxel_interp itself.
+HF_TARGET_AVX2 inline __m256 interp8(const MarchContext& c, __m256 px, __m256 py, __m256 pz, unsigned todo) {
+  const __m256 inv = _mm256_set1_ps(c.inv_voxel), half = _mm256_set1_ps(0.5f);
+  const __m256 sx = _mm256_sub_ps(_mm256_mul_ps(px, inv), half), sy = _mm256_sub_ps(_mm256_mul_ps(py, inv), half),
+               sz = _mm256_sub_ps(_mm256_mul_ps(pz, inv), half);
+  const __m256 bx = _mm256_floor_ps(sx), by = _mm256_floor_ps(sy), bz = _mm256_floor_ps(sz);
+  const __m256 fx = _mm256_sub_ps(sx, bx), fy = _mm256_sub_ps(sy, by), fz = _mm256_sub_ps(sz, bz);
+  const __m256i ix = _mm256_cvttps_epi32(bx), iy = _mm256_cvttps_epi32(by), iz = _mm256_cvttps_epi32(bz);
+  // Interior cells: 0 <= i < n - 1 on every axis, as unsigned compares (cvttps gives INT_MIN for NaN).
+  const __m256i last = _mm256_set1_epi32(c.n - 1);
+  const __m256i inside =
+      _mm256_and_si256(_mm256_and_si256(below_last(ix, last), below_last(iy, last)), below_last(iz, last));
+  const unsigned fast = todo & static_cast<unsigned>(_mm256_movemask_ps(_mm256_castsi256_ps(inside)));
+  const __m256i lanes = _mm256_and_si256(
+      inside, _mm256_cmpgt_epi32(_mm256_and_si256(_mm256_set1_epi32(static_cast<int>(todo)),
+                                                  _mm256_setr_epi32(1, 2, 4, 8, 16, 32, 64, 128)),
+                                 _mm256_setzero_si256()));
+  const int row = c.n, slice = c.n * c.n;
+  const __m256i base = _mm256_add_epi32(ix, _mm256_add_epi32(_mm256_mullo_epi32(iy, _mm256_set1_epi32(row)),
+                                                              _mm256_mullo_epi32(iz, _mm256_set1_epi32(slice))));
+  const int* v = reinterpret_cast<const int*>(c.vox);
+  const __m256 c000 = tsdf_corner(v, 0, base, lanes), c001 = tsdf_corner(v, 1, base, lanes),
+               c010 = tsdf_corner(v, row, base, lanes), c011 = tsdf_corner(v, row + 1, base, lanes),
+               c100 = tsdf_corner(v, slice, base, lanes), c101 = tsdf_corner(v, slice + 1, base, lanes),
+               c110 = tsdf_corner(v, slice + row, base, lanes), c111 = tsdf_corner(v, slice + row + 1, base, lanes);
+  const __m256 x00 = lerp8(c000, c001, fx), x01 = lerp8(c010, c011, fx), x10 = lerp8(c100, c101, fx),
+               x11 = lerp8(c110, c111, fx);
+  __m256 f = lerp8(lerp8(x00, x01, fy), lerp8(x10, x11, fy), fz);
+  if (const unsigned slow = todo & ~fast) {  // cells on the volume's faces: the clamping path
+    alignas(32) float out[8], qx[8], qy[8], qz[8];
+    _mm256_store_ps(out, f);
+    _mm256_store_ps(qx, px);
+    _mm256_store_ps(qy, py);
+    _mm256_store_ps(qz, pz);
+    for (unsigned m = slow; m; m &= m - 1) {
+      const int l = __builtin_ctz(m);
+      out[l] = c.interp(Vec3f{qx[l], qy[l], qz[l]});
+    }
+    f = _mm256_load_ps(out);
+  }
+  return f;
+}
+
+/// The lanes set in bits, as a vector mask.
+HF_TARGET_AVX2 inline __m256 lane_mask(unsigned bits) {
+  return _mm256_castsi256_ps(_mm256_cmpgt_epi32(
+      _mm256_and_si256(_mm256_set1_epi32(static_cast<int>(bits)), _mm256_setr_epi32(1, 2, 4, 8, 16, 32, 64, 128)),
+      _mm256_setzero_si256()));
+}
+
+/// raycast_march_skipping for eight rays at once (pixels x0..x0 + 7 of one row), with AVX2: the
+/// loop's bookkeeping, far()'s usual cases (the tile bound, the cell, brick and sub-brick of each
+/// sample) and the interpolations run in the lanes; the first sample, cube skips, jumps and the
+/// crossing per lane in scalar code. Each lane visits the samples its ray visits in
+/// raycast_march_skipping, by the same float additions, and evaluates them by the same
+/// interpolation, so t is the scalar march's bit for bit; only which samples are vouched for may
+/// differ (a vouch is a proof, so that changes nothing). packed[b] = distance << 8 | sub_cells.
+/// Writes t_hit (negative: no hit) for every lane of `live`.
+HF_TARGET_AVX2 void march_packet(const MarchContext& c, const uint32_t* packed, const RayFar (&rays)[8],
+                                 const float (&t_near)[8], const float (&t_far)[8], unsigned live,
+                                 float (&t_hit)[8]) {
+  alignas(32) float t[8], step[8], f_t[8], t_prev[8], dx[8], dy[8], dz[8], bound[8], tf[8], known[8];
+  alignas(32) float limit[8];
+  unsigned active = 0, jumping = 0;
+  for (int k = 0; k < 8; ++k) {
+    t_hit[k] = -1.0f;
+    dx[k] = rays[k].dir.x, dy[k] = rays[k].dir.y, dz[k] = rays[k].dir.z;
+    tf[k] = t_far[k];
+    // The tile bound as the largest float at or below it: t below that is below the bound.
+    const float b = static_cast<float>(rays[k].tile_bound);
+    bound[k] = static_cast<double>(b) <= rays[k].tile_bound ? b : std::nextafter(b, -kInf);
+    t[k] = step[k] = f_t[k] = t_prev[k] = known[k] = limit[k] = 0;
+    if (!(live >> k & 1)) continue;
+    // raycast_march_skipping's first sample, as it is written there.
+    const float tk = t_near[k];
+    const double vouched = rays[k](tk);
+    const bool kn = !(vouched > tk);
+    f_t[k] = kn ? c.interp(c.origin + rays[k].dir * tk) : 1.0f;
+    if (!(f_t[k] > 0)) continue;  // starting inside or behind a surface: no visible crossing
+    step[k] = f_t[k] < 0.8f ? c.fine : c.coarse;
+    t[k] = tk;
+    known[k] = kn ? 1.0f : 0.0f;
+    active |= 1u << k;
+    if (kn) continue;
+    // float_steps_below(t, step, L) for L = min(vouched, t_far), below in the lanes: for float
+    // next, next < L exactly when next < L rounded up to a float.
+    const double L = std::min<double>(vouched, t_far[k]);
+    float lf = static_cast<float>(L);
+    if (static_cast<double>(lf) < L) lf = std::nextafter(lf, kInf);
+    limit[k] = lf;
+    jumping |= 1u << k;
+  }
+  {
+    // The first jumps: t += step while t + step stays below the limit, all lanes together.
+    __m256 T = _mm256_load_ps(t);
+    const __m256 S = _mm256_load_ps(step), L = _mm256_load_ps(limit);
+    __m256 go = lane_mask(jumping);
+    while (_mm256_movemask_ps(go)) {
+      const __m256 next = _mm256_add_ps(T, S);
+      go = _mm256_and_ps(go, _mm256_cmp_ps(next, L, _CMP_LT_OQ));
+      T = _mm256_blendv_ps(T, next, go);
+    }
+    _mm256_store_ps(t, T);
+    _mm256_store_ps(t_prev, T);
+  }
+  const __m256 ox = _mm256_set1_ps(c.origin.x), oy = _mm256_set1_ps(c.origin.y), oz = _mm256_set1_ps(c.origin.z),
+               inv_voxel = _mm256_set1_ps(c.inv_voxel), half = _mm256_set1_ps(0.5f), zero = _mm256_setzero_ps(),
+               max_cell = _mm256_set1_ps(c.max_cell), fine = _mm256_set1_ps(c.fine), skip = _mm256_set1_ps(0.8f);
+  const __m256 DX = _mm256_load_ps(dx), DY = _mm256_load_ps(dy), DZ = _mm256_load_ps(dz), TF = _mm256_load_ps(tf),
+               TB = _mm256_load_ps(bound);
+  const __m256i nb = _mm256_set1_epi32(c.nb), one = _mm256_set1_epi32(1);
+  __m256 T = _mm256_load_ps(t), S = _mm256_load_ps(step), F = _mm256_load_ps(f_t), P = _mm256_load_ps(t_prev),
+         KN = _mm256_cmp_ps(_mm256_load_ps(known), zero, _CMP_NEQ_OQ);
+  while (active) {
+    // for (t += step; t < t_far; ...): the lanes still marching take their next sample.
+    __m256 lanes = lane_mask(active);
+    T = _mm256_blendv_ps(T, _mm256_add_ps(T, S), lanes);
+    active &= static_cast<unsigned>(_mm256_movemask_ps(_mm256_and_ps(lanes, _mm256_cmp_ps(T, TF, _CMP_LT_OQ))));
+    if (!active) break;
+    lanes = lane_mask(active);
+    // far(t): the tile bound, else the sample's cell, brick and sub-brick.
+    const __m256 qx = _mm256_add_ps(ox, _mm256_mul_ps(DX, T)), qy = _mm256_add_ps(oy, _mm256_mul_ps(DY, T)),
+                 qz = _mm256_add_ps(oz, _mm256_mul_ps(DZ, T));
+    const __m256i cx = _mm256_cvttps_epi32(
+                      _mm256_min_ps(_mm256_max_ps(_mm256_sub_ps(_mm256_mul_ps(qx, inv_voxel), half), zero), max_cell)),
+                  cy = _mm256_cvttps_epi32(
+                      _mm256_min_ps(_mm256_max_ps(_mm256_sub_ps(_mm256_mul_ps(qy, inv_voxel), half), zero), max_cell)),
+                  cz = _mm256_cvttps_epi32(
+                      _mm256_min_ps(_mm256_max_ps(_mm256_sub_ps(_mm256_mul_ps(qz, inv_voxel), half), zero), max_cell));
+    const __m256i bi = _mm256_add_epi32(
+        _mm256_mullo_epi32(_mm256_add_epi32(_mm256_mullo_epi32(_mm256_srai_epi32(cz, kShift), nb),
+                                            _mm256_srai_epi32(cy, kShift)),
+                           nb),
+        _mm256_srai_epi32(cx, kShift));
+    const __m256i word = _mm256_mask_i32gather_epi32(_mm256_setzero_si256(), reinterpret_cast<const int*>(packed), bi,
+                                                     _mm256_castps_si256(lanes), 4);
+    const __m256i bit = _mm256_or_si256(
+        _mm256_or_si256(_mm256_and_si256(_mm256_srai_epi32(cx, kSubShift), one),
+                        _mm256_slli_epi32(_mm256_and_si256(_mm256_srai_epi32(cy, kSubShift), one), 1)),
+        _mm256_slli_epi32(_mm256_and_si256(_mm256_srai_epi32(cz, kSubShift), one), 2));
+    const unsigned occupied = static_cast<unsigned>(_mm256_movemask_ps(
+        _mm256_castsi256_ps(_mm256_cmpeq_epi32(_mm256_and_si256(_mm256_srlv_epi32(word, bit), one), one))));
+    const unsigned cube = static_cast<unsigned>(_mm256_movemask_ps(
+        _mm256_castsi256_ps(_mm256_cmpgt_epi32(_mm256_srli_epi32(word, 8), _mm256_set1_epi32(1)))));  // r >= 1
+    const unsigned tile = static_cast<unsigned>(_mm256_movemask_ps(_mm256_cmp_ps(T, TB, _CMP_LT_OQ)));
+    const unsigned by_tile = active & tile, by_cube = active & ~tile & cube;
+    unsigned eval = active & ~tile & ~cube & occupied;
+    // A sample vouched for alone (its sub-brick is empty): keep it, value unknown.
+    const __m256 single = lane_mask(active & ~tile & ~cube & ~occupied);
+    P = _mm256_blendv_ps(P, T, single);
+    KN = _mm256_andnot_ps(single, KN);
+    if (by_tile | by_cube) {
+      // The tile bound or a cube (the scalar far decides): jump to the stretch's last sample.
+      _mm256_store_ps(t, T);
+      _mm256_store_ps(step, S);
+      _mm256_store_ps(t_prev, P);
+      _mm256_store_ps(known, KN);
+      for (unsigned m = by_tile | by_cube; m; m &= m - 1) {
+        const int l = __builtin_ctz(m);
+        const float tl = t[l];
+        const double vouched = by_tile >> l & 1 ? rays[l].tile_bound : rays[l](tl);
+        if (!(vouched > tl)) {  // the cube's far evaluates this sample after all
+          eval |= 1u << l;
+          continue;
+        }
+        if (vouched > static_cast<double>(tl) + step[l])
+          t[l] = float_steps_below(tl, step[l], std::min<double>(vouched, t_far[l]));
+        t_prev[l] = t[l];
+        known[l] = 0;
+      }
+      T = _mm256_load_ps(t);
+      P = _mm256_load_ps(t_prev);
+      KN = _mm256_load_ps(known);
+    }
+    if (!eval) continue;
+    // The evaluated samples: a crossing ends the lane's march, a value below 0.8 switches it to
+    // fine steps; the value is kept as f_t.
+    const __m256 E = lane_mask(eval);
+    const __m256 f_tt = interp8(c, qx, qy, qz, eval);
+    const unsigned crossing = eval & static_cast<unsigned>(_mm256_movemask_ps(_mm256_cmp_ps(f_tt, zero, _CMP_LT_OQ)));
+    if (crossing) {
+      alignas(32) float ff[8], fv[8];
+      _mm256_store_ps(t, T);
+      _mm256_store_ps(step, S);
+      _mm256_store_ps(t_prev, P);
+      _mm256_store_ps(ff, f_tt);
+      _mm256_store_ps(fv, F);
+      const unsigned not_known = static_cast<unsigned>(~_mm256_movemask_ps(KN));
+      for (unsigned m = crossing; m; m &= m - 1) {
+        const int l = __builtin_ctz(m);
+        const float prev = not_known >> l & 1 ? c.interp(c.origin + rays[l].dir * t_prev[l]) : fv[l];
+        t_hit[l] = t[l] + step[l] * ff[l] / (prev - ff[l]);
+      }
+      active &= ~crossing;
+    }
+    S = _mm256_blendv_ps(S, fine, _mm256_and_ps(E, _mm256_cmp_ps(f_tt, skip, _CMP_LT_OQ)));
+    F = _mm256_blendv_ps(F, f_tt, E);
+    KN = _mm256_or_ps(KN, E);
+    P = _mm256_blendv_ps(P, T, E);
+  }
+}
+
+/// surface_at for the lanes of `hits` (t_hit their crossings), with AVX2: vertex = origin + dir
+/// t, the six central-difference samples through interp8, normal = g / |g| unless g vanishes;
+/// the same operations as surface_at in each lane. Writes vertex[k], normal[k] of those lanes.
+HF_TARGET_AVX2 void surface_packet(const MarchContext& c, const RayFar (&rays)[8], const float (&t_hit)[8],
+                                   unsigned hits, Vec3f* vertex, Vec3f* normal) {
+  alignas(32) float dx[8], dy[8], dz[8];
+  for (int k = 0; k < 8; ++k) dx[k] = rays[k].dir.x, dy[k] = rays[k].dir.y, dz[k] = rays[k].dir.z;
+  const __m256 T = _mm256_loadu_ps(t_hit);
+  const __m256 px = _mm256_add_ps(_mm256_set1_ps(c.origin.x), _mm256_mul_ps(_mm256_load_ps(dx), T)),
+               py = _mm256_add_ps(_mm256_set1_ps(c.origin.y), _mm256_mul_ps(_mm256_load_ps(dy), T)),
+               pz = _mm256_add_ps(_mm256_set1_ps(c.origin.z), _mm256_mul_ps(_mm256_load_ps(dz), T));
+  const __m256 v = _mm256_set1_ps(c.voxel), mv = _mm256_set1_ps(-c.voxel), zero = _mm256_setzero_ps();
+  // central_gradient: at(d) = interp(p + d), each coordinate plus its offset (0 for the others).
+  const __m256 qx0 = _mm256_add_ps(px, zero), qy0 = _mm256_add_ps(py, zero), qz0 = _mm256_add_ps(pz, zero);
+  const __m256 gx = _mm256_sub_ps(interp8(c, _mm256_add_ps(px, v), qy0, qz0, hits),
+                                  interp8(c, _mm256_add_ps(px, mv), qy0, qz0, hits));
+  const __m256 gy = _mm256_sub_ps(interp8(c, qx0, _mm256_add_ps(py, v), qz0, hits),
+                                  interp8(c, qx0, _mm256_add_ps(py, mv), qz0, hits));
+  const __m256 gz = _mm256_sub_ps(interp8(c, qx0, qy0, _mm256_add_ps(pz, v), hits),
+                                  interp8(c, qx0, qy0, _mm256_add_ps(pz, mv), hits));
+  // surface_normal: len2 = g . g; normal = g * (1 / sqrt(len2)) where len2 > 0.
+  const __m256 len2 = _mm256_add_ps(_mm256_add_ps(_mm256_mul_ps(gx, gx), _mm256_mul_ps(gy, gy)), _mm256_mul_ps(gz, gz));
+  const __m256 inv = _mm256_div_ps(_mm256_set1_ps(1.0f), _mm256_sqrt_ps(len2));
+  const unsigned valid = hits & static_cast<unsigned>(_mm256_movemask_ps(_mm256_cmp_ps(len2, zero, _CMP_GT_OQ)));
+  alignas(32) float out[6][8];
+  _mm256_store_ps(out[0], px);
+  _mm256_store_ps(out[1], py);
+  _mm256_store_ps(out[2], pz);
+  _mm256_store_ps(out[3], _mm256_mul_ps(gx, inv));
+  _mm256_store_ps(out[4], _mm256_mul_ps(gy, inv));
+  _mm256_store_ps(out[5], _mm256_mul_ps(gz, inv));
+  for (unsigned m = hits; m; m &= m - 1) {
+    const int k = __builtin_ctz(m);
+    vertex[k] = Vec3f{out[0][k], out[1][k], out[2][k]};
+    if (valid >> k & 1) normal[k] = Vec3f{out[3][k], out[4][k], out[5][k]};
+  }
+}
+#endif
+
 }  // namespace
 
 void raycast(Image<Vec3f>& vertex, Image<Vec3f>& normal, int width, int height, const Volume& vol,
@@ -302,59 +648,64 @@ void raycast(Image<Vec3f>& vertex, Image<Vec3f>& normal, int width, int height, 
   static thread_local TileBounds tile_cache;  // the calling thread's; read by the workers below
   const TileBounds& tiles = tile_cache;
   tile_cache.build(vol, K, pose, width, height, p.near_m);
-  const int n = vol.resolution, nb = vol.occupancy.bricks;
-  const uint8_t* distance = vol.occupancy.distance.data();
-  const uint8_t* sub_cells = vol.occupancy.sub_cells.data();
-  const Voxel* vox = vol.voxels.data();
-  const float voxel = vol.voxel_size_m(), inv_voxel = 1.0f / voxel, max_cell = static_cast<float>(n - 1);
-  const double voxel_d = 1.0 / inv_voxel;  // the voxel pitch the cell index uses
-  auto interp = [&](const Vec3f& q) HF_LAMBDA_INLINE { return voxel_interp(vox, n, inv_voxel, q); };
+  const BrickOccupancy& occ = vol.occupancy;
+  const float voxel = vol.voxel_size_m(), inv_voxel = 1.0f / voxel;
   const Rigid<float> T = to_rigid(pose);
-  const Vec3f origin{T.t[0], T.t[1], T.t[2]};
-  if (std::isfinite(dot(origin, origin))) check_steps(origin, vol.size_m, voxel, 0.75f * p.mu_m, p.far_m);
+  const MarchContext c{vol.voxels.data(), vol.resolution,   occ.bricks, occ.distance.data(),   occ.sub_cells.data(),
+                       voxel,             inv_voxel,        static_cast<float>(vol.resolution - 1),
+                       1.0 / inv_voxel,   Vec3f{T.t[0], T.t[1], T.t[2]}, voxel, 0.75f * p.mu_m};
+  const Vec3f origin = c.origin;
+  if (std::isfinite(dot(origin, origin))) check_steps(origin, vol.size_m, voxel, c.coarse, p.far_m);
+  // The packet march's view of the cache: one word per brick, distance << 8 | sub_cells.
+  const bool avx2 = use_avx2();
+  static thread_local std::vector<uint32_t> packed_cache;
+  if (avx2) {
+    packed_cache.resize(occ.distance.size());
+    for (size_t i = 0; i < packed_cache.size(); ++i)
+      packed_cache[i] = static_cast<uint32_t>(occ.distance[i]) << 8 | occ.sub_cells[i];
+  }
+  [[maybe_unused]] const uint32_t* packed = packed_cache.data();
+  auto ray = [&](int x, int y, float& t_near, float& t_far, bool& live) HF_LAMBDA_INLINE {
+    const Vec3f dir = ray_direction(T, static_cast<float>(x), static_cast<float>(y), K.fx, K.fy, K.cx, K.cy);
+    live = ray_box(origin, dir, vol.size_m, p.near_m, p.far_m, t_near, t_far);
+    return RayFar{c, dir, tiles.at(x, y)};
+  };
 #pragma omp parallel for schedule(dynamic, 1)
   for (int y = 0; y < height; ++y) {
-    for (int x = 0; x < width; ++x) {
+    int x = 0;
+#if HF_HAVE_AVX2_PATHS
+    if (avx2) {
+      for (; x + 8 <= width; x += 8) {
+        float t_near[8], t_far[8], t_hit[8];
+        bool lv[8];
+        const RayFar rays[8] = {ray(x, y, t_near[0], t_far[0], lv[0]),         ray(x + 1, y, t_near[1], t_far[1], lv[1]),
+                                ray(x + 2, y, t_near[2], t_far[2], lv[2]), ray(x + 3, y, t_near[3], t_far[3], lv[3]),
+                                ray(x + 4, y, t_near[4], t_far[4], lv[4]), ray(x + 5, y, t_near[5], t_far[5], lv[5]),
+                                ray(x + 6, y, t_near[6], t_far[6], lv[6]), ray(x + 7, y, t_near[7], t_far[7], lv[7])};
+        unsigned live = 0;
+        for (int k = 0; k < 8; ++k) live |= static_cast<unsigned>(lv[k]) << k;
+        march_packet(c, packed, rays, t_near, t_far, live, t_hit);
+        unsigned hits = 0;
+        for (int k = 0; k < 8; ++k) {
+          vertex(x + k, y) = Vec3f{0, 0, 0};
+          normal(x + k, y) = Vec3f{kInvalidNormal, 0, 0};
+          hits |= static_cast<unsigned>(lv[k] && !(t_hit[k] < 0)) << k;
+        }
+        if (hits) surface_packet(c, rays, t_hit, hits, &vertex(x, y), &normal(x, y));
+      }
+    }
+#endif
+    for (; x < width; ++x) {
       vertex(x, y) = Vec3f{0, 0, 0};
       normal(x, y) = Vec3f{kInvalidNormal, 0, 0};
-      const Vec3f dir = ray_direction(T, static_cast<float>(x), static_cast<float>(y), K.fx, K.fy, K.cx, K.cy);
       float t_near, t_far;
-      if (!ray_box(origin, dir, vol.size_m, p.near_m, p.far_m, t_near, t_far)) continue;
-      const RayAxis ax(origin.x, dir.x, voxel_d), ay(origin.y, dir.y, voxel_d), az(origin.z, dir.z, voxel_d);
-      // The cell coordinate exactly as volume_interp clamps it: floor(s) clamped to [0, n - 1]
-      // equals the truncation of s clamped to [0, n - 1] (they differ only below 0).
-      auto cell = [max_cell](float s) {
-        s = s > 0 ? s : 0;  // also maps NaN to 0
-        return static_cast<int>(s < max_cell ? s : max_cell);
-      };
-      // Returns how far the samples from t on are vouched for (see raycast_march_skipping).
-      const double tile_bound = tiles.at(x, y);
-      auto far = [&](float t) HF_LAMBDA_INLINE -> double {
-        if (t < tile_bound) return tile_bound;  // nearer than every occupied brick in view
-        const Vec3f q = origin + dir * t;
-        const int cx = cell(q.x * inv_voxel - 0.5f), cy = cell(q.y * inv_voxel - 0.5f),
-                  cz = cell(q.z * inv_voxel - 0.5f);
-        const int bx = cx >> kShift, by = cy >> kShift, bz = cz >> kShift;
-        const size_t bi = (static_cast<size_t>(bz) * nb + by) * nb + bx;
-        if (const int r = distance[bi] - 1; r >= 1) {
-          // The cube of bricks [b - r, b + r]^3 is empty: vouch for the ray's stretch inside it.
-          // b - r may be negative: multiply, since a left shift of a negative int is undefined.
-          constexpr int kBrick = 1 << kShift;
-          double t_lo = -kInf, t_hi = kInf;
-          ax.narrow((bx - r) * kBrick, (bx + r + 1) * kBrick, bx - r <= 0, bx + r >= nb - 1, t_lo, t_hi);
-          ay.narrow((by - r) * kBrick, (by + r + 1) * kBrick, by - r <= 0, by + r >= nb - 1, t_lo, t_hi);
-          az.narrow((bz - r) * kBrick, (bz + r + 1) * kBrick, bz - r <= 0, bz + r >= nb - 1, t_lo, t_hi);
-          if (t >= t_lo && t_hi > t) return t_hi;  // else within the margin of a face: test this sample
-        }
-        // Near a surface: this sample alone, by its sub-brick of cells.
-        const int bit = ((cx >> kSubShift) & 1) | ((cy >> kSubShift) & 1) << 1 | ((cz >> kSubShift) & 1) << 2;
-        if (sub_cells[bi] >> bit & 1) return -kInf;  // may read a voxel near a surface: evaluate
-        return static_cast<double>(t) + (std::fabs(static_cast<double>(t)) + 1.0) * 1e-12;  // just above t
-      };
-      const float t = raycast_march_skipping(interp, far, origin, dir, t_near, t_far, voxel, 0.75f * p.mu_m);
+      bool live;
+      const RayFar far = ray(x, y, t_near, t_far, live);
+      if (!live) continue;
+      auto interp = [&c](const Vec3f& q) HF_LAMBDA_INLINE { return c.interp(q); };
+      const float t = raycast_march_skipping(interp, far, origin, far.dir, t_near, t_far, c.fine, c.coarse);
       if (t < 0) continue;
-      vertex(x, y) = origin + dir * t;  // raycast_surface, with the gradient's samples in SIMD
-      surface_normal(central_gradient(interp, voxel, vertex(x, y)), normal(x, y));
+      surface_at(c, far.dir, t, vertex(x, y), normal(x, y));
     }
   }
 }
