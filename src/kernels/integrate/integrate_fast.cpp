@@ -118,6 +118,11 @@ void advance(float* px, float* py, float* pz, int lo, int hi, const Vec3f& dz) {
 }
 
 #if HF_HAVE_AVX2_PATHS
+/// The first k lanes (1 <= k <= 8) as a mask.
+HF_TARGET_AVX2 inline __m256i first_lanes(int k) {
+  return _mm256_cmpgt_epi32(_mm256_set1_epi32(k), _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7));
+}
+
 /// advance with AVX2: the same three additions per voxel, eight voxels per instruction.
 HF_TARGET_AVX2 void advance_avx2(float* px, float* py, float* pz, int lo, int hi, const Vec3f& dz) {
   const __m256 ax = _mm256_set1_ps(dz.x), ay = _mm256_set1_ps(dz.y), az = _mm256_set1_ps(dz.z);
@@ -127,7 +132,12 @@ HF_TARGET_AVX2 void advance_avx2(float* px, float* py, float* pz, int lo, int hi
     _mm256_storeu_ps(py + x, _mm256_add_ps(_mm256_loadu_ps(py + x), ay));
     _mm256_storeu_ps(pz + x, _mm256_add_ps(_mm256_loadu_ps(pz + x), az));
   }
-  advance(px, py, pz, x, hi, dz);
+  if (x < hi) {  // the last 1-7 positions, masked
+    const __m256i m = first_lanes(hi - x);
+    _mm256_maskstore_ps(px + x, m, _mm256_add_ps(_mm256_maskload_ps(px + x, m), ax));
+    _mm256_maskstore_ps(py + x, m, _mm256_add_ps(_mm256_maskload_ps(py + x, m), ay));
+    _mm256_maskstore_ps(pz + x, m, _mm256_add_ps(_mm256_maskload_ps(pz + x, m), az));
+  }
 }
 #endif
 
@@ -184,7 +194,8 @@ static_assert(sizeof(Voxel) == 4 && offsetof(Voxel, tsdf) == 0 && offsetof(Voxel
 /// gets the value update_row gives it. One shortcut, exact: a lane with fl(D - z) > mu > 0 has
 /// sdf = fl(fl(D - z) r) >= fl(D - z) (r = sqrt(1 + a^2 + b^2) >= 1, rounding is monotone), so
 /// sdf / mu > 1 and integrate_voxel's f is 1; when every candidate lane is such free space the
-/// square root and two divisions are not computed. Returns the first x left for update_row.
+/// square root and two divisions are not computed. Does the whole row (the last vector masked);
+/// returns hi.
 HF_TARGET_AVX2 int update_row_avx2(Voxel* row, const float* px, const float* py, const float* pz, int lo, int hi,
                                    const RowConsts& c, uint8_t* mask_row, int y, int z) {
   const __m256 fx = _mm256_set1_ps(c.fx), fy = _mm256_set1_ps(c.fy), cx = _mm256_set1_ps(c.cx),
@@ -196,9 +207,12 @@ HF_TARGET_AVX2 int update_row_avx2(Voxel* row, const float* px, const float* py,
   const __m256i width = _mm256_set1_epi32(c.depth_width), low16 = _mm256_set1_epi32(0xFFFF),
                 skip = _mm256_set1_epi32(kSkipTsdfPacked);
   const bool shortcut = c.mu > 0;
-  int x = lo;
-  for (; x + 8 <= hi; x += 8) {
-    const __m256 X = _mm256_loadu_ps(px + x), Y = _mm256_loadu_ps(py + x), Z = _mm256_loadu_ps(pz + x);
+  for (int x = lo; x < hi; x += 8) {
+    // Eight voxels, or the row's last 1-7 (masked loads and store; the other lanes fail `in`).
+    const bool full = x + 8 <= hi;
+    const __m256i lanes = full ? _mm256_set1_epi32(-1) : first_lanes(hi - x);
+    const __m256 X = _mm256_maskload_ps(px + x, lanes), Y = _mm256_maskload_ps(py + x, lanes),
+                 Z = _mm256_maskload_ps(pz + x, lanes);
     // integrate_pixel: u = fx x / z + cx + 1/2, v likewise; then !(z < 1e-4) and u, v in range.
     const __m256 u = _mm256_add_ps(_mm256_add_ps(_mm256_div_ps(_mm256_mul_ps(fx, X), Z), cx), half);
     const __m256 v = _mm256_add_ps(_mm256_add_ps(_mm256_div_ps(_mm256_mul_ps(fy, Y), Z), cy), half);
@@ -206,6 +220,7 @@ HF_TARGET_AVX2 int update_row_avx2(Voxel* row, const float* px, const float* py,
     in = _mm256_and_ps(in, _mm256_cmp_ps(u, max_u, _CMP_LE_OQ));
     in = _mm256_and_ps(in, _mm256_cmp_ps(v, zero, _CMP_GE_OQ));
     in = _mm256_and_ps(in, _mm256_cmp_ps(v, max_v, _CMP_LE_OQ));
+    in = _mm256_and_ps(in, _mm256_castsi256_ps(lanes));
     if (_mm256_movemask_ps(in) == 0) continue;
     // In-image lanes have u in [0, max_u]: the clamp changes nothing there and keeps the others'
     // (unused) indices inside the image.
@@ -237,7 +252,9 @@ HF_TARGET_AVX2 int update_row_avx2(Voxel* row, const float* px, const float* py,
     }
     // integrate_voxel: t = clamp((w tsdf + f) / (w + 1), -1, 1), w = min(w + 1, max_w); pack.
     Voxel* at_row = row + x;
-    const __m256i old = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(at_row));
+    int* const at_int = reinterpret_cast<int*>(at_row);
+    const __m256i old = full ? _mm256_loadu_si256(reinterpret_cast<const __m256i*>(at_row))
+                             : _mm256_maskload_epi32(at_int, lanes);
     const __m256 tsdf = _mm256_mul_ps(_mm256_cvtepi32_ps(_mm256_srai_epi32(_mm256_slli_epi32(old, 16), 16)), inv_scale);
     const __m256 w = _mm256_cvtepi32_ps(_mm256_srai_epi32(old, 16));
     __m256 t = _mm256_div_ps(_mm256_add_ps(_mm256_mul_ps(w, tsdf), f), _mm256_add_ps(w, one));
@@ -249,7 +266,9 @@ HF_TARGET_AVX2 int update_row_avx2(Voxel* row, const float* px, const float* py,
     const __m256i fresh =
         _mm256_or_si256(_mm256_and_si256(packed, low16), _mm256_slli_epi32(_mm256_cvttps_epi32(w1), 16));
     const __m256i upd = _mm256_castps_si256(update);
-    _mm256_storeu_si256(reinterpret_cast<__m256i*>(at_row), _mm256_blendv_epi8(old, fresh, upd));
+    const __m256i result = _mm256_blendv_epi8(old, fresh, upd);
+    if (full) _mm256_storeu_si256(reinterpret_cast<__m256i*>(at_row), result);
+    else _mm256_maskstore_epi32(at_int, lanes, result);
     if (mask_row) {
       int marks = _mm256_movemask_ps(_mm256_castsi256_ps(_mm256_and_si256(upd, _mm256_cmpgt_epi32(skip, packed))));
       while (marks) {
@@ -259,7 +278,7 @@ HF_TARGET_AVX2 int update_row_avx2(Voxel* row, const float* px, const float* py,
       }
     }
   }
-  return x;
+  return hi;
 }
 #endif
 
