@@ -383,11 +383,22 @@ HF_TARGET_AVX2 inline __m256i below_last(__m256i i, __m256i last) {
   const __m256i bias = _mm256_set1_epi32(INT32_MIN);
   return _mm256_cmpgt_epi32(_mm256_xor_si256(last, bias), _mm256_xor_si256(i, bias));
 }
-/// The packed tsdf at base + offset of the lanes of `lanes`, as voxel_interp's floats.
-HF_TARGET_AVX2 inline __m256 tsdf_corner(const int* v, int offset, __m256i base, __m256i lanes) {
-  const __m256i w = _mm256_mask_i32gather_epi32(_mm256_setzero_si256(), v + offset, base, lanes, 4);
-  return _mm256_mul_ps(_mm256_cvtepi32_ps(_mm256_srai_epi32(_mm256_slli_epi32(w, 16), 16)),
-                       _mm256_set1_ps(1.0f / Voxel::kScale));
+/// The voxel pairs (x0, x1) at base + offset of the lanes of `lanes`, as voxel_interp's floats:
+/// two 64-bit gathers of four lanes each, then the two tsdf of each pair into lanes order.
+HF_TARGET_AVX2 inline void tsdf_pair(const Voxel* vox, int offset, __m256i base, __m256i lanes, __m256& x0,
+                                     __m256& x1) {
+  const long long* v = reinterpret_cast<const long long*>(vox + offset);
+  const __m256i lo = _mm256_mask_i32gather_epi64(_mm256_setzero_si256(), v, _mm256_castsi256_si128(base),
+                                                 _mm256_cvtepi32_epi64(_mm256_castsi256_si128(lanes)), 4);
+  const __m256i hi = _mm256_mask_i32gather_epi64(_mm256_setzero_si256(), v, _mm256_extracti128_si256(base, 1),
+                                                 _mm256_cvtepi32_epi64(_mm256_extracti128_si256(lanes, 1)), 4);
+  // 32-bit words: voxel x0 (tsdf | weight << 16) then x1, per lane: lanes 0-3 in lo, 4-7 in hi.
+  const __m256 l = _mm256_castsi256_ps(lo), h = _mm256_castsi256_ps(hi);
+  const __m256i w0 = _mm256_permute4x64_epi64(_mm256_castps_si256(_mm256_shuffle_ps(l, h, 0x88)), 0xD8),
+                w1 = _mm256_permute4x64_epi64(_mm256_castps_si256(_mm256_shuffle_ps(l, h, 0xDD)), 0xD8);
+  const __m256 scale = _mm256_set1_ps(1.0f / Voxel::kScale);
+  x0 = _mm256_mul_ps(_mm256_cvtepi32_ps(_mm256_srai_epi32(_mm256_slli_epi32(w0, 16), 16)), scale);
+  x1 = _mm256_mul_ps(_mm256_cvtepi32_ps(_mm256_srai_epi32(_mm256_slli_epi32(w1, 16), 16)), scale);
 }
 /// a + (b - a) t, trilinear()'s lerp.
 HF_TARGET_AVX2 inline __m256 lerp8(__m256 a, __m256 b, __m256 t) {
@@ -397,7 +408,7 @@ HF_TARGET_AVX2 inline __m256 lerp8(__m256 a, __m256 b, __m256 t) {
 /// voxel_interp for eight points at once (lanes of `todo`), with AVX2: each lane the same
 /// operations on the same operands in the same order as voxel_interp's SSE path (and so as
 /// volume_interp). Lanes whose cell touches the volume's faces (or NaN) use voxel_interp itself.
-HF_TARGET_AVX2 inline __m256 interp8(const MarchContext& c, __m256 px, __m256 py, __m256 pz, unsigned todo) {
+HF_TARGET_AVX2 HF_ALWAYS_INLINE __m256 interp8(const MarchContext& c, __m256 px, __m256 py, __m256 pz, unsigned todo) {
   const __m256 inv = _mm256_set1_ps(c.inv_voxel), half = _mm256_set1_ps(0.5f);
   const __m256 sx = _mm256_sub_ps(_mm256_mul_ps(px, inv), half), sy = _mm256_sub_ps(_mm256_mul_ps(py, inv), half),
                sz = _mm256_sub_ps(_mm256_mul_ps(pz, inv), half);
@@ -416,11 +427,11 @@ HF_TARGET_AVX2 inline __m256 interp8(const MarchContext& c, __m256 px, __m256 py
   const int row = c.n, slice = c.n * c.n;
   const __m256i base = _mm256_add_epi32(ix, _mm256_add_epi32(_mm256_mullo_epi32(iy, _mm256_set1_epi32(row)),
                                                               _mm256_mullo_epi32(iz, _mm256_set1_epi32(slice))));
-  const int* v = reinterpret_cast<const int*>(c.vox);
-  const __m256 c000 = tsdf_corner(v, 0, base, lanes), c001 = tsdf_corner(v, 1, base, lanes),
-               c010 = tsdf_corner(v, row, base, lanes), c011 = tsdf_corner(v, row + 1, base, lanes),
-               c100 = tsdf_corner(v, slice, base, lanes), c101 = tsdf_corner(v, slice + 1, base, lanes),
-               c110 = tsdf_corner(v, slice + row, base, lanes), c111 = tsdf_corner(v, slice + row + 1, base, lanes);
+  __m256 c000, c001, c010, c011, c100, c101, c110, c111;
+  tsdf_pair(c.vox, 0, base, lanes, c000, c001);
+  tsdf_pair(c.vox, row, base, lanes, c010, c011);
+  tsdf_pair(c.vox, slice, base, lanes, c100, c101);
+  tsdf_pair(c.vox, slice + row, base, lanes, c110, c111);
   const __m256 x00 = lerp8(c000, c001, fx), x01 = lerp8(c010, c011, fx), x10 = lerp8(c100, c101, fx),
                x11 = lerp8(c110, c111, fx);
   __m256 f = lerp8(lerp8(x00, x01, fy), lerp8(x10, x11, fy), fz);
