@@ -11,9 +11,12 @@
 #include "eval/hw_cost_model.hpp"
 #include "fpga/model/full_system.hpp"
 #include "fpga/model/part.hpp"
+#include "support/compare.hpp"
 
 namespace hf::fpga {
 namespace {
+
+using test::relative_error;
 
 constexpr int kW = 320, kH = 240;
 
@@ -37,8 +40,6 @@ double frame_ms(FullOptions o, const FrameWorkload& f) {
   return simulate_full(o).mean_ms;
 }
 
-double rel(double a, double b) { return (a - b) / b; }
-
 /// A frame that runs every part: `iterations` per level, integrate's box, raycast's march.
 FrameWorkload every_part(std::array<int, 3> iterations, double voxels, double steps, double fetches) {
   FrameWorkload f = front_only();
@@ -57,7 +58,7 @@ TEST(FullSystem, FirstFiveAloneEqualTheChapter5Prediction) {
     ModelOptions m = o.base;
     m.frames = 3;
     const double ch5 = simulate(m).single_frame_latency_ms;
-    EXPECT_LT(std::abs(rel(frame_ms(o, front_only()), ch5)), 1e-3) << arch_name(a) << ": chapter 5 says " << ch5;
+    EXPECT_LT(std::abs(relative_error(frame_ms(o, front_only()), ch5)), 1e-3) << arch_name(a) << ": chapter 5 says " << ch5;
   }
 }
 
@@ -76,7 +77,7 @@ TEST(FullSystem, IntegrateAndRaycastTakeTheCostModelsTimePlusTheSocs) {
   const double integrate = frame_ms(o, with_integrate) - t0;
   // The compute is the cost model's; the SoC adds the call's start and the DMAs' fill and drain.
   EXPECT_GE(integrate, cost_integrate);
-  EXPECT_LT(rel(integrate, cost_integrate + part.call_overhead_us * 1e-3), 0.02)
+  EXPECT_LT(relative_error(integrate, cost_integrate + part.call_overhead_us * 1e-3), 0.02)
       << integrate << " ms against the cost model's " << cost_integrate;
 
   FrameWorkload with_raycast = base;
@@ -88,7 +89,7 @@ TEST(FullSystem, IntegrateAndRaycastTakeTheCostModelsTimePlusTheSocs) {
   const double cost_raycast = eval::hw_cost_raycast(ci).ms;
   const double raycast = frame_ms(o, with_raycast) - t0;
   EXPECT_GE(raycast, cost_raycast);
-  EXPECT_LT(rel(raycast, cost_raycast + part.call_overhead_us * 1e-3), 0.02)
+  EXPECT_LT(relative_error(raycast, cost_raycast + part.call_overhead_us * 1e-3), 0.02)
       << raycast << " ms against the cost model's " << cost_raycast;
 }
 
@@ -220,7 +221,7 @@ TEST(FullSystem, AFrameIsTheSumOfItsFourParts) {
       q.with_front = p == 0, q.with_tracking = p == 1, q.with_integrate = p == 2, q.with_raycast = p == 3;
       parts += frame_ms(q, f);
     }
-    EXPECT_LT(std::abs(rel(parts, whole)), 1e-3) << "variant " << variant << ": " << parts << " vs " << whole;
+    EXPECT_LT(std::abs(relative_error(parts, whole)), 1e-3) << "variant " << variant << ": " << parts << " vs " << whole;
   }
 }
 

@@ -7,9 +7,12 @@
 #include "fpga/model/part.hpp"
 #include "fpga/model/soc_model.hpp"
 #include "fpga/model/thesis_figures.hpp"
+#include "support/compare.hpp"
 
 namespace hf::fpga {
 namespace {
+
+using test::relative_error;
 
 ModelResult run(Arch a, const std::string& part = "zynq7020", int hybrid_ports = 2) {
   ModelOptions o;
@@ -19,25 +22,23 @@ ModelResult run(Arch a, const std::string& part = "zynq7020", int hybrid_ports =
   return simulate(o);
 }
 
-double rel(double model, double measured) { return (model - measured) / measured; }
-
 TEST(SocModel, Table52IsolatedKernelTimesWithinTenPercent) {
   const ModelResult r = run(Arch::coexistence);
   ASSERT_EQ(r.kernels.size(), 5u);
   for (const KernelTiming& k : r.kernels) {
     const thesis::KernelFigure* t = thesis::table52(k.name);
     ASSERT_NE(t, nullptr) << k.name;
-    EXPECT_LT(std::abs(rel(k.isolated_ms, t->actual_ms)), 0.10) << k.name << ": " << k.isolated_ms << " ms";
+    EXPECT_LT(std::abs(relative_error(k.isolated_ms, t->actual_ms)), 0.10) << k.name << ": " << k.isolated_ms << " ms";
     // Without the port bound, the design's own loop: the thesis's HLS report.
-    EXPECT_LT(std::abs(rel(k.hls_estimate_ms, t->hls_report_ms)), 0.10) << k.name << ": " << k.hls_estimate_ms;
+    EXPECT_LT(std::abs(relative_error(k.hls_estimate_ms, t->hls_report_ms)), 0.10) << k.name << ": " << k.hls_estimate_ms;
   }
 }
 
 TEST(SocModel, Figure56aSingleFrameLatencyWithinTenPercent) {
   const ModelResult r = run(Arch::coexistence);
-  EXPECT_LT(std::abs(rel(r.single_frame_latency_ms, thesis::kSingleFrameMeasuredMs)), 0.10) << r.single_frame_latency_ms;
+  EXPECT_LT(std::abs(relative_error(r.single_frame_latency_ms, thesis::kSingleFrameMeasuredMs)), 0.10) << r.single_frame_latency_ms;
   // The thesis's own arithmetic from isolated times (5.09 ms) is what the contention-free plan gives.
-  EXPECT_LT(std::abs(rel(r.theory_latency_ms, thesis::kSingleFrameTheoryMs)), 0.03) << r.theory_latency_ms;
+  EXPECT_LT(std::abs(relative_error(r.theory_latency_ms, thesis::kSingleFrameTheoryMs)), 0.03) << r.theory_latency_ms;
 }
 
 TEST(SocModel, Table54ChainedArchitecturesWithinTenPercent) {
@@ -45,8 +46,8 @@ TEST(SocModel, Table54ChainedArchitecturesWithinTenPercent) {
     const ModelResult r = run(a);
     const thesis::ArchFigure* t = thesis::table54(a);
     ASSERT_NE(t, nullptr);
-    EXPECT_LT(std::abs(rel(r.initiation_interval_ms, t->ii_ms)), 0.10) << arch_name(a) << " II " << r.initiation_interval_ms;
-    EXPECT_LT(std::abs(rel(r.iteration_latency_ms, t->latency_ms)), 0.10) << arch_name(a) << " IL " << r.iteration_latency_ms;
+    EXPECT_LT(std::abs(relative_error(r.initiation_interval_ms, t->ii_ms)), 0.10) << arch_name(a) << " II " << r.initiation_interval_ms;
+    EXPECT_LT(std::abs(relative_error(r.iteration_latency_ms, t->latency_ms)), 0.10) << arch_name(a) << " IL " << r.iteration_latency_ms;
     // No frame-level pipelining: one frame's level calls run before the next frame's.
     EXPECT_NEAR(r.initiation_interval_ms, r.iteration_latency_ms, 1e-9);
   }
@@ -55,7 +56,7 @@ TEST(SocModel, Table54ChainedArchitecturesWithinTenPercent) {
 TEST(SocModel, CoexistenceLatencyWithinTenPercentAndDramLimitsItsInterval) {
   const ModelResult r = run(Arch::coexistence);
   const thesis::ArchFigure* t = thesis::table54(Arch::coexistence);
-  EXPECT_LT(std::abs(rel(r.iteration_latency_ms, t->latency_ms)), 0.10) << r.iteration_latency_ms;
+  EXPECT_LT(std::abs(relative_error(r.iteration_latency_ms, t->latency_ms)), 0.10) << r.iteration_latency_ms;
   // Frames overlap: the interval is well under the latency, and shared DRAM stretches it past the
   // contention-free plan (the busiest accelerator's isolated work per frame) toward the measured
   // 2.53 ms. docs/fpga.md: the model reaches 2.15 ms; the rest is not explained by DRAM bandwidth.

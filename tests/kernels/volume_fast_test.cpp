@@ -142,7 +142,7 @@ TEST(VolumeFast, IntegrateMatchesRefVoxelForVoxelOverFrames) {
 TEST(VolumeFast, IntegrateSameOnEverySimdPath) {
   if (!fast::cpu_has_avx2()) GTEST_SKIP() << "this CPU has no AVX2: only the SSE path runs";
   const DepthSequence& seq = sequence();
-  Volume with_avx2(kRes, kSize), without(kRes, kSize);
+  Volume with_avx2(kThesisRes, kThesisSize), without(kThesisRes, kThesisSize);
   for (int i = 0; i < kFrames; ++i) {
     fast::set_avx2_allowed(true);
     fast::integrate(with_avx2, seq.depth[i], seq.K, seq.pose[i], {});

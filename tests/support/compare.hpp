@@ -16,6 +16,9 @@
 
 namespace hf::test {
 
+/// (value - reference) / reference: signed, so a test can bound it on one side.
+inline double relative_error(double value, double reference) { return (value - reference) / reference; }
+
 /// Per-element-type rules: what counts as valid, the distance between two elements, and how
 /// to print one. Specialise for a new element type (e.g. TrackData) to compare its images.
 template <class T>
