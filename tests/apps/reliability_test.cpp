@@ -283,7 +283,7 @@ TEST_F(Reliability, SavedMapsContinueAndRender) {
   const auto jb = summary(path("b"));
   EXPECT_EQ(jb["start_frame"], 20);
   EXPECT_EQ(jb["lost_frames"], 0) << "the continued run lost tracking";
-  EXPECT_EQ(jb["tracked_frames"], 10);  // every other frame, all of them
+  EXPECT_EQ(jb["tracked_frames"], 20);  // every frame (rate 1, run's default), all of them
   // One trajectory across both runs: the second continues where the first stopped.
   hf::Trajectory both = hf::io::read_tum_trajectory(path("a/trajectory.tum"));
   const hf::Trajectory b = hf::io::read_tum_trajectory(path("b/trajectory.tum"));
