@@ -24,7 +24,6 @@ using timing::kHlsInWordBits;
 using timing::kPointBits;
 using timing::kRawWordBits;
 
-constexpr int64_t kFifoElements = 256;  ///< AXI-Stream FIFOs / HLS stream depths between blocks
 
 int64_t ceil_div(int64_t a, int64_t b) { return (a + b - 1) / b; }
 
@@ -69,7 +68,6 @@ struct CallBuilder {
   }
 };
 
-std::string level_task(const char* kernel, int level) { return std::string(kernel) + " L" + std::to_string(level); }
 std::string dma_name(int port, bool write) { return "DMA" + std::to_string(port) + (write ? " write" : " read"); }
 
 /// Coexistence (thesis 5.3, figure 5.4): the five per-kernel tops, each with its own DMA pair on

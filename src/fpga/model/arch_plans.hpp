@@ -16,6 +16,12 @@
 namespace hf {
 namespace fpga {
 
+/// Depth of the AXI-Stream FIFOs and HLS streams between a design's blocks and stages.
+constexpr int64_t kFifoElements = 256;
+
+/// A call's task name, e.g. "depth2vertex L1".
+inline std::string level_task(const char* kernel, int level) { return std::string(kernel) + " L" + std::to_string(level); }
+
 struct DmaPlan {
   std::string unit;  ///< Gantt row, e.g. "DMA2 write"
   bool write = false;

@@ -14,7 +14,6 @@ namespace fpga {
 
 namespace {
 
-constexpr int64_t kFifoElements = 256;  // HLS stream depth between a top's read, kernel and write stages
 constexpr int64_t kMaxSteps = 1024, kMaxBursts = 512;  // simulation granularity of one call (accelerator())
 
 bool fpga(const FullOptions& o, Kernel k) { return o.on_fpga[static_cast<int>(k)]; }
@@ -102,7 +101,6 @@ class FrameBuilder {
   FramePlan out_;
 };
 
-std::string level_task(const char* kernel, int level) { return std::string(kernel) + " L" + std::to_string(level); }
 
 /// The part of a front-end kernel's frame time that its call at `level` takes on the CPU: its
 /// share of the pixels of the levels it runs on (half_sample makes levels 1 .., the rest all).
