@@ -74,6 +74,26 @@ TEST_F(SimdPaths, TrackReduceSameSums) {
   }
 }
 
+// A wall 1 m in front of the camera, as the frame's maps and as the model's, seen from the same
+// pose, placed so that pixel (x, y) projects to u = x, v = y exactly (every value below is exact
+// in float): every pixel finds itself, the last one included, where the AVX2 path reads the
+// model's last element another way (a 16-byte load there would read past the map's end).
+TEST_F(SimdPaths, TrackReduceSameSumsWhereTheModelsLastPixelIsRead) {
+  const Intrinsics K{256, 256, 160, 120};
+  Image<Vec3f> vertex(320, 240), normal(320, 240, Vec3f{0, 0, -1});
+  for (int y = 0; y < vertex.height; ++y)
+    for (int x = 0; x < vertex.width; ++x)
+      vertex(x, y) = Vec3f{(x - 0.5f - K.cx) / K.fx, (y - 0.5f - K.cy) / K.fy, 1.0f};  // u = fx X / Z + cx + 1/2
+  const Pose pose = Pose::Identity();
+  ReduceSums s[2];
+  Image<TrackData> scratch;
+  both_paths([&](bool avx2) {
+    track_reduce(s[avx2], scratch, vertex, normal, vertex, normal, pose, pose, K, TrackParams{}, Schedule::fast);
+  });
+  EXPECT_EQ(std::memcmp(s[0].v.data(), s[1].v.data(), sizeof s[0].v), 0);
+  EXPECT_EQ(s[0].inliers(), 320 * 240) << "every pixel finds itself";
+}
+
 TEST_F(SimdPaths, RaycastSameMaps) {
   const DepthSequence& seq = sequence();
   Volume vol(256, 8.0f);

@@ -111,6 +111,26 @@ HF_TARGET_AVX2 inline __m256 dot8(__m256 ax, __m256 ay, __m256 az, __m256 bx, __
   return _mm256_add_ps(_mm256_add_ps(_mm256_mul_ps(ax, bx), _mm256_mul_ps(ay, by)), _mm256_mul_ps(az, bz));
 }
 
+/// The model elements (Vec3f) whose first floats are at[k] of map m, as x, y and z vectors: one
+/// 16-byte load per lane (the element and the next one's x, unused) and a 4x4 transpose per half,
+/// where three gathers would take the floats one by one. A lane at the map's last element would
+/// read past its end, so such a vector is gathered instead.
+HF_TARGET_AVX2 inline void load_model8(const float* m, __m256i at, int last, __m256& x, __m256& y, __m256& z) {
+  alignas(32) int i[8];
+  _mm256_store_si256(reinterpret_cast<__m256i*>(i), at);
+  if (_mm256_movemask_ps(_mm256_castsi256_ps(_mm256_cmpeq_epi32(at, _mm256_set1_epi32(last)))) != 0) {
+    x = _mm256_i32gather_ps(m, at, 4), y = _mm256_i32gather_ps(m + 1, at, 4), z = _mm256_i32gather_ps(m + 2, at, 4);
+    return;
+  }
+  const __m256 r0 = _mm256_loadu2_m128(m + i[4], m + i[0]), r1 = _mm256_loadu2_m128(m + i[5], m + i[1]),
+               r2 = _mm256_loadu2_m128(m + i[6], m + i[2]), r3 = _mm256_loadu2_m128(m + i[7], m + i[3]);
+  const __m256 t0 = _mm256_unpacklo_ps(r0, r1), t1 = _mm256_unpackhi_ps(r0, r1);  // x0 x1 y0 y1 / z0 z1 . .
+  const __m256 t2 = _mm256_unpacklo_ps(r2, r3), t3 = _mm256_unpackhi_ps(r2, r3);  // x2 x3 y2 y3 / z2 z3 . .
+  x = _mm256_shuffle_ps(t0, t2, _MM_SHUFFLE(1, 0, 1, 0));
+  y = _mm256_shuffle_ps(t0, t2, _MM_SHUFFLE(3, 2, 3, 2));
+  z = _mm256_shuffle_ps(t1, t3, _MM_SHUFFLE(1, 0, 1, 0));
+}
+
 /// track_pixel for pixels [0, 8k) of a row, eight at a time with AVX2, results handed to the row's
 /// sums in x order (inliers and failures as the scalar loop hands them over). Every lane runs
 /// track_associate's operations on its operands in its order: identical codes, errors and J.
@@ -124,6 +144,7 @@ HF_TARGET_AVX2 int track_row_avx2(const TrackFrame& f, const Vec3f* v, const Vec
   const __m256i ref_w = _mm256_set1_epi32(f.ref_w), three = _mm256_set1_epi32(3);
   const float* ref_v = &f.ref_vertex->x;
   const float* ref_n = &f.ref_normal->x;
+  const int last = 3 * (f.ref_w * f.ref_h - 1);  // the last model element's first float
   alignas(32) float e[8], J[6][8];
   alignas(32) int code[8];
   int x = 0;
@@ -147,11 +168,10 @@ HF_TARGET_AVX2 int track_row_avx2(const TrackFrame& f, const Vec3f* v, const Vec
     // The model pixel (int) u, (int) v of the lanes inside; the others read pixel 0, unused.
     const __m256i iu = _mm256_cvttps_epi32(_mm256_and_ps(u, inside)), iv = _mm256_cvttps_epi32(_mm256_and_ps(vv, inside));
     const __m256i at = _mm256_mullo_epi32(_mm256_add_epi32(_mm256_mullo_epi32(iv, ref_w), iu), three);
-    const __m256 rnx = _mm256_i32gather_ps(ref_n, at, 4), rny = _mm256_i32gather_ps(ref_n + 1, at, 4),
-                 rnz = _mm256_i32gather_ps(ref_n + 2, at, 4);
+    __m256 rnx, rny, rnz, rvx, rvy, rvz;
+    load_model8(ref_n, at, last, rnx, rny, rnz);
+    load_model8(ref_v, at, last, rvx, rvy, rvz);
     const __m256 has_model = _mm256_and_ps(inside, _mm256_cmp_ps(rnx, invalid, _CMP_NEQ_UQ));
-    const __m256 rvx = _mm256_i32gather_ps(ref_v, at, 4), rvy = _mm256_i32gather_ps(ref_v + 1, at, 4),
-                 rvz = _mm256_i32gather_ps(ref_v + 2, at, 4);
     // track_residual: diff = v_ref - p; |diff|^2 > d^2 -> -4; R n . n_ref < thr -> -5; else e, J.
     const __m256 dx = _mm256_sub_ps(rvx, px), dy = _mm256_sub_ps(rvy, py), dz = _mm256_sub_ps(rvz, pz);
     const __m256 too_far = _mm256_cmp_ps(dot8(dx, dy, dz, dx, dy, dz), dist2, _CMP_GT_OQ);
