@@ -8,6 +8,7 @@
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <cstdlib>
 #include <limits>
 #include <string>
@@ -384,14 +385,20 @@ HF_TARGET_AVX2 inline __m256i below_last(__m256i i, __m256i last) {
   return _mm256_cmpgt_epi32(_mm256_xor_si256(last, bias), _mm256_xor_si256(i, bias));
 }
 /// The voxel pairs (x0, x1) at base + offset of the lanes of `lanes`, as voxel_interp's floats:
-/// two 64-bit gathers of four lanes each, then the two tsdf of each pair into lanes order.
+/// one 8-byte load per lane (the other lanes read voxel `offset`, unused), then the two tsdf of
+/// each pair into lanes order. Eight plain loads measured faster than two 64-bit gathers.
 HF_TARGET_AVX2 inline void tsdf_pair(const Voxel* vox, int offset, __m256i base, __m256i lanes, __m256& x0,
                                      __m256& x1) {
-  const long long* v = reinterpret_cast<const long long*>(vox + offset);
-  const __m256i lo = _mm256_mask_i32gather_epi64(_mm256_setzero_si256(), v, _mm256_castsi256_si128(base),
-                                                 _mm256_cvtepi32_epi64(_mm256_castsi256_si128(lanes)), 4);
-  const __m256i hi = _mm256_mask_i32gather_epi64(_mm256_setzero_si256(), v, _mm256_extracti128_si256(base, 1),
-                                                 _mm256_cvtepi32_epi64(_mm256_extracti128_si256(lanes, 1)), 4);
+  alignas(32) int at[8];
+  _mm256_store_si256(reinterpret_cast<__m256i*>(at), _mm256_and_si256(base, lanes));
+  const Voxel* v = vox + offset;
+  auto pair = [v](int i) HF_LAMBDA_INLINE {
+    long long bits;
+    std::memcpy(&bits, v + i, sizeof bits);
+    return bits;
+  };
+  const __m256i lo = _mm256_setr_epi64x(pair(at[0]), pair(at[1]), pair(at[2]), pair(at[3])),
+                hi = _mm256_setr_epi64x(pair(at[4]), pair(at[5]), pair(at[6]), pair(at[7]));
   // 32-bit words: voxel x0 (tsdf | weight << 16) then x1, per lane: lanes 0-3 in lo, 4-7 in hi.
   const __m256 l = _mm256_castsi256_ps(lo), h = _mm256_castsi256_ps(hi);
   const __m256i w0 = _mm256_permute4x64_epi64(_mm256_castps_si256(_mm256_shuffle_ps(l, h, 0x88)), 0xD8),
