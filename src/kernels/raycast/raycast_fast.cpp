@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "kernels/avx2_lane_loads.hpp"
 #include "kernels/fast.hpp"
 #include "kernels/raycast/raycast_math.hpp"
 #include "kernels/raycast/raycast_simd.hpp"
@@ -548,8 +549,8 @@ HF_TARGET_AVX2 void march_packet(const MarchContext& c, const uint32_t* packed, 
                                             _mm256_srai_epi32(cy, kShift)),
                            nb),
         _mm256_srai_epi32(cx, kShift));
-    const __m256i word = _mm256_mask_i32gather_epi32(_mm256_setzero_si256(), reinterpret_cast<const int*>(packed), bi,
-                                                     _mm256_castps_si256(lanes), 4);
+    // Every lane's cell is clamped into the volume, so every brick index is valid.
+    const __m256i word = lane_load_epi32(packed, bi, _mm256_castps_si256(lanes));
     const __m256i bit = _mm256_or_si256(
         _mm256_or_si256(_mm256_and_si256(_mm256_srai_epi32(cx, kSubShift), one),
                         _mm256_slli_epi32(_mm256_and_si256(_mm256_srai_epi32(cy, kSubShift), one), 1)),
