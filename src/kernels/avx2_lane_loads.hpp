@@ -4,6 +4,7 @@
 // instructions are slower than the eight loads they stand for (docs/kernels.md: track's model
 // lookups and raycast's voxel and brick lookups; integrate's depth lookup measured the same either
 // way and keeps its gather); the values are the same.
+#include <cstddef>
 #include <cstdint>
 #include <cstring>
 
@@ -24,6 +25,15 @@ HF_TARGET_AVX2 inline __m256i lane_load_epi32(const void* base, __m256i index, _
   int32_t v[8];
   for (int k = 0; k < 8; ++k) std::memcpy(&v[k], b + 4 * static_cast<ptrdiff_t>(at[k]), 4);
   return _mm256_and_si256(_mm256_setr_epi32(v[0], v[1], v[2], v[3], v[4], v[5], v[6], v[7]), mask);
+}
+
+/// The 8-byte elements at byte offsets 4 at[k] from base, k = 0..3, as four 64-bit lanes
+/// (a 64-bit gather with scale 4, unmasked: every index must be valid).
+HF_TARGET_AVX2 inline __m256i lane_load_epi64x4(const void* base, const int32_t* at) {
+  const char* b = static_cast<const char*>(base);
+  long long v[4];
+  for (int k = 0; k < 4; ++k) std::memcpy(&v[k], b + 4 * static_cast<ptrdiff_t>(at[k]), 8);
+  return _mm256_setr_epi64x(v[0], v[1], v[2], v[3]);
 }
 
 /// lane_load_epi32 of floats: base[index[k]] where mask is set, +0.0 elsewhere.

@@ -76,9 +76,12 @@ TEST(FullSystem, IntegrateAndRaycastTakeTheCostModelsTimePlusTheSocs) {
   const double cost_integrate = eval::hw_cost_integrate(ci).ms;
   const double integrate = frame_ms(o, with_integrate) - t0;
   // The compute is the cost model's; the SoC adds the call's start and the DMAs' fill and drain.
-  EXPECT_GE(integrate, cost_integrate);
-  EXPECT_LT(relative_error(integrate, cost_integrate + part.call_overhead_us * 1e-3), 0.02)
-      << integrate << " ms against the cost model's " << cost_integrate;
+  auto expect_cost_model_plus_start = [&](double ms, double cost, const char* kernel) {
+    EXPECT_GE(ms, cost) << kernel;
+    EXPECT_LT(relative_error(ms, cost + part.call_overhead_us * 1e-3), 0.02)
+        << kernel << ": " << ms << " ms against the cost model's " << cost;
+  };
+  expect_cost_model_plus_start(integrate, cost_integrate, "integrate");
 
   FrameWorkload with_raycast = base;
   with_raycast.raycast = true;
@@ -88,9 +91,7 @@ TEST(FullSystem, IntegrateAndRaycastTakeTheCostModelsTimePlusTheSocs) {
   ci.raycast_brick_fetches_per_frame = with_raycast.raycast_brick_fetches;
   const double cost_raycast = eval::hw_cost_raycast(ci).ms;
   const double raycast = frame_ms(o, with_raycast) - t0;
-  EXPECT_GE(raycast, cost_raycast);
-  EXPECT_LT(relative_error(raycast, cost_raycast + part.call_overhead_us * 1e-3), 0.02)
-      << raycast << " ms against the cost model's " << cost_raycast;
+  expect_cost_model_plus_start(raycast, cost_raycast, "raycast");
 }
 
 TEST(FullSystem, RaycastBecomesDramBoundWhenEveryStepRefillsABrick) {

@@ -8,7 +8,6 @@
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
-#include <cstring>
 #include <cstdlib>
 #include <limits>
 #include <string>
@@ -392,14 +391,8 @@ HF_TARGET_AVX2 inline void tsdf_pair(const Voxel* vox, int offset, __m256i base,
                                      __m256& x1) {
   alignas(32) int at[8];
   _mm256_store_si256(reinterpret_cast<__m256i*>(at), _mm256_and_si256(base, lanes));
-  const Voxel* v = vox + offset;
-  auto pair = [v](int i) HF_LAMBDA_INLINE {
-    long long bits;
-    std::memcpy(&bits, v + i, sizeof bits);
-    return bits;
-  };
-  const __m256i lo = _mm256_setr_epi64x(pair(at[0]), pair(at[1]), pair(at[2]), pair(at[3])),
-                hi = _mm256_setr_epi64x(pair(at[4]), pair(at[5]), pair(at[6]), pair(at[7]));
+  static_assert(sizeof(Voxel) == 4, "voxel indices are 4-byte offsets");
+  const __m256i lo = lane_load_epi64x4(vox + offset, at), hi = lane_load_epi64x4(vox + offset, at + 4);
   // 32-bit words: voxel x0 (tsdf | weight << 16) then x1, per lane: lanes 0-3 in lo, 4-7 in hi.
   const __m256 l = _mm256_castsi256_ps(lo), h = _mm256_castsi256_ps(hi);
   const __m256i w0 = _mm256_permute4x64_epi64(_mm256_castps_si256(_mm256_shuffle_ps(l, h, 0x88)), 0xD8),
