@@ -9,6 +9,7 @@
 #include <string>
 
 #include "kernels/camera_math.hpp"
+#include "kernels/avx2_lane_loads.hpp"
 #include "kernels/fast.hpp"
 #include "kernels/reduce/reduce_math.hpp"
 #include "kernels/reduce/reduce_rows.hpp"
@@ -111,26 +112,6 @@ HF_TARGET_AVX2 inline __m256 dot8(__m256 ax, __m256 ay, __m256 az, __m256 bx, __
   return _mm256_add_ps(_mm256_add_ps(_mm256_mul_ps(ax, bx), _mm256_mul_ps(ay, by)), _mm256_mul_ps(az, bz));
 }
 
-/// The model elements (Vec3f) whose first floats are at[k] of map m, as x, y and z vectors: one
-/// 16-byte load per lane (the element and the next one's x, unused) and a 4x4 transpose per half,
-/// where three gathers would take the floats one by one. A lane at the map's last element would
-/// read past its end, so such a vector is gathered instead.
-HF_TARGET_AVX2 inline void load_model8(const float* m, __m256i at, int last, __m256& x, __m256& y, __m256& z) {
-  alignas(32) int i[8];
-  _mm256_store_si256(reinterpret_cast<__m256i*>(i), at);
-  if (_mm256_movemask_ps(_mm256_castsi256_ps(_mm256_cmpeq_epi32(at, _mm256_set1_epi32(last)))) != 0) {
-    x = _mm256_i32gather_ps(m, at, 4), y = _mm256_i32gather_ps(m + 1, at, 4), z = _mm256_i32gather_ps(m + 2, at, 4);
-    return;
-  }
-  const __m256 r0 = _mm256_loadu2_m128(m + i[4], m + i[0]), r1 = _mm256_loadu2_m128(m + i[5], m + i[1]),
-               r2 = _mm256_loadu2_m128(m + i[6], m + i[2]), r3 = _mm256_loadu2_m128(m + i[7], m + i[3]);
-  const __m256 t0 = _mm256_unpacklo_ps(r0, r1), t1 = _mm256_unpackhi_ps(r0, r1);  // x0 x1 y0 y1 / z0 z1 . .
-  const __m256 t2 = _mm256_unpacklo_ps(r2, r3), t3 = _mm256_unpackhi_ps(r2, r3);  // x2 x3 y2 y3 / z2 z3 . .
-  x = _mm256_shuffle_ps(t0, t2, _MM_SHUFFLE(1, 0, 1, 0));
-  y = _mm256_shuffle_ps(t0, t2, _MM_SHUFFLE(3, 2, 3, 2));
-  z = _mm256_shuffle_ps(t1, t3, _MM_SHUFFLE(1, 0, 1, 0));
-}
-
 /// track_pixel for pixels [0, 8k) of a row, eight at a time with AVX2, results handed to the row's
 /// sums in x order (inliers and failures as the scalar loop hands them over). Every lane runs
 /// track_associate's operations on its operands in its order: identical codes, errors and J.
@@ -169,8 +150,8 @@ HF_TARGET_AVX2 int track_row_avx2(const TrackFrame& f, const Vec3f* v, const Vec
     const __m256i iu = _mm256_cvttps_epi32(_mm256_and_ps(u, inside)), iv = _mm256_cvttps_epi32(_mm256_and_ps(vv, inside));
     const __m256i at = _mm256_mullo_epi32(_mm256_add_epi32(_mm256_mullo_epi32(iv, ref_w), iu), three);
     __m256 rnx, rny, rnz, rvx, rvy, rvz;
-    load_model8(ref_n, at, last, rnx, rny, rnz);
-    load_model8(ref_v, at, last, rvx, rvy, rvz);
+    lane_load_vec3(ref_n, at, last, rnx, rny, rnz);
+    lane_load_vec3(ref_v, at, last, rvx, rvy, rvz);
     const __m256 has_model = _mm256_and_ps(inside, _mm256_cmp_ps(rnx, invalid, _CMP_NEQ_UQ));
     // track_residual: diff = v_ref - p; |diff|^2 > d^2 -> -4; R n . n_ref < thr -> -5; else e, J.
     const __m256 dx = _mm256_sub_ps(rvx, px), dy = _mm256_sub_ps(rvy, py), dz = _mm256_sub_ps(rvz, pz);
