@@ -74,6 +74,28 @@ TEST_F(SimdPaths, TrackReduceSameSums) {
   }
 }
 
+// Rows of 317 pixels: 39 octets for the AVX2 loop, then a 5-pixel tail that the scalar loop adds
+// to a partly filled octet (reduce_rows.hpp); the sums must still be the SSE path's.
+TEST_F(SimdPaths, TrackReduceSameSumsOnRowsThatAreNoMultipleOfEight) {
+  const TrackFramePair& fp = pairs()[1];
+  const TrackLevel& L = fp.level[0];
+  const int w = 317;
+  Image<Vec3f> vertex(w, L.vertex.height), normal(w, L.vertex.height);
+  for (int y = 0; y < vertex.height; ++y)
+    for (int x = 0; x < w; ++x) {
+      vertex(x, y) = L.vertex(x, y);
+      normal(x, y) = L.normal(x, y);
+    }
+  ReduceSums s[2];
+  Image<TrackData> scratch;
+  both_paths([&](bool avx2) {
+    track_reduce(s[avx2], scratch, vertex, normal, fp.model_vertex, fp.model_normal, fp.true_pose, fp.model_pose,
+                 fp.K, TrackParams{}, Schedule::fast);
+  });
+  EXPECT_EQ(std::memcmp(s[0].v.data(), s[1].v.data(), sizeof s[0].v), 0);
+  EXPECT_GT(s[0].inliers(), 1000);
+}
+
 // A wall 1 m in front of the camera, as the frame's maps and as the model's, seen from the same
 // pose, placed so that pixel (x, y) projects to u = x, v = y exactly (every value below is exact
 // in float): every pixel finds itself, the last one included, where the AVX2 path reads the

@@ -121,7 +121,7 @@ TEST_F(FastTrackOnRealFrames, TrackEqualsRefPerPixel) {
   }
 }
 
-// Only the summation order differs from ref (rows summed in two lanes, then rows in order, all in
+// Only the summation order differs from ref (rows summed in four lanes, then rows in order, all in
 // double): the error bound is ~n * 1.1e-16 * sum |terms| (n = 76800: ~1e-11); 1e-9 leaves 100x.
 TEST_F(FastTrackOnRealFrames, FusedSumsMatchRefTrackThenReduce) {
   for (const TrackFramePair& fp : pairs()) {
@@ -166,6 +166,24 @@ TEST_F(FastTrackOnRealFrames, ReduceMatchesRef) {
       got.v.fill(-1.0);
       reduce(got, t, Schedule::fast);
       expect_sums_near(got, want, magnitudes(t), 1e-9, "frame " + std::to_string(fp.index));
+    }
+  }
+}
+
+// Both group a row's sums by pixel position (reduce_rows.hpp), whichever path computes them, so
+// reducing fast::track's image gives the fused kernel's sums exactly.
+TEST_F(FastTrackOnRealFrames, ReduceOfTrackEqualsFusedSums) {
+  for (const TrackFramePair& fp : pairs()) {
+    for (int l = 0; l < 3; ++l) {
+      Image<TrackData> t;
+      fast::track(t, fp.level[l].vertex, fp.level[l].normal, fp.model_vertex, fp.model_normal, fp.true_pose,
+                  fp.model_pose, fp.K, TrackParams{});
+      ReduceSums fused, reduced;
+      fast::reduce(reduced, t);
+      fast::track_reduce(fused, fp.level[l].vertex, fp.level[l].normal, fp.model_vertex, fp.model_normal, fp.true_pose,
+                         fp.model_pose, fp.K, TrackParams{});
+      EXPECT_GT(fused.inliers(), 100) << "frame " << fp.index << " level " << l;
+      for (int k = 0; k < 32; ++k) EXPECT_EQ(reduced.v[k], fused.v[k]) << "frame " << fp.index << " level " << l << " sum " << k;
     }
   }
 }

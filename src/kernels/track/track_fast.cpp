@@ -1,8 +1,8 @@
 // track and the fused track + reduce of the fast schedule. Rows run in parallel (OpenMP); every
 // pixel does exactly ref's float operations in ref's order (the same math calls), so track's output
-// equals ref's bit for bit. The fused kernel writes no per-pixel image: each row packs its inliers
-// and sums them in double, two pixels per SIMD step (reduce_rows.hpp), into the row's own slot; the
-// rows are then added in row order. The sums are therefore the same for any thread count or
+// equals ref's bit for bit. The fused kernel writes no per-pixel image: each row sums its inliers'
+// products in double, in four lanes by pixel position (reduce_rows.hpp), into the row's own slot;
+// the rows are then added in row order. The sums are therefore the same for any thread count or
 // schedule, and differ from ref's single running double sum only by rounding (measured ~1e-13
 // relative). The association itself stays scalar: a 4-lane SSE2 version measured no faster (the
 // 24 broadcast pose coefficients and the AoS transposes spill the 16 registers).
@@ -112,9 +112,10 @@ HF_TARGET_AVX2 inline __m256 dot8(__m256 ax, __m256 ay, __m256 az, __m256 bx, __
   return _mm256_add_ps(_mm256_add_ps(_mm256_mul_ps(ax, bx), _mm256_mul_ps(ay, by)), _mm256_mul_ps(az, bz));
 }
 
-/// track_pixel for pixels [0, 8k) of a row, eight at a time with AVX2, results handed to the row's
-/// sums in x order (inliers and failures as the scalar loop hands them over). Every lane runs
-/// track_associate's operations on its operands in its order: identical codes, errors and J.
+/// track_pixel for pixels [0, 8k) of a row, eight at a time with AVX2, each octet's products added
+/// to the row's lane sums as reduce_rows.hpp defines them (failed lanes as zeros) and its codes
+/// counted. Every lane runs track_associate's operations on its operands in its order: identical
+/// codes, errors and J, and the same sums as the scalar loop's RowSums::add_inlier.
 /// Returns the first x left for the scalar loop.
 HF_TARGET_AVX2 int track_row_avx2(const TrackFrame& f, const Vec3f* v, const Vec3f* n, int w,
                                   fast_detail::RowSums& r) {
@@ -126,8 +127,7 @@ HF_TARGET_AVX2 int track_row_avx2(const TrackFrame& f, const Vec3f* v, const Vec
   const float* ref_v = &f.ref_vertex->x;
   const float* ref_n = &f.ref_normal->x;
   const int last = 3 * (f.ref_w * f.ref_h - 1);  // the last model element's first float
-  alignas(32) float e[8], J[6][8];
-  alignas(32) int code[8];
+  int inliers = 0, too_far_count = 0, mismatch_count = 0, other_count = 0;
   int x = 0;
   for (; x + 8 <= w; x += 8) {
     __m256 vx, vy, vz, nx, ny, nz;
@@ -168,23 +168,33 @@ HF_TARGET_AVX2 int track_row_avx2(const TrackFrame& f, const Vec3f* v, const Vec
                            _mm256_castps_si256(_mm256_andnot_ps(inside, has_input)));
     c = _mm256_blendv_epi8(c, _mm256_set1_epi32(kTrackNoInput), _mm256_castps_si256(_mm256_xor_ps(
                                                                     has_input, _mm256_castsi256_ps(_mm256_set1_epi32(-1)))));
-    _mm256_store_si256(reinterpret_cast<__m256i*>(code), c);
-    _mm256_store_ps(e, dot8(rnx, rny, rnz, dx, dy, dz));
-    _mm256_store_ps(J[0], rnx);
-    _mm256_store_ps(J[1], rny);
-    _mm256_store_ps(J[2], rnz);
-    _mm256_store_ps(J[3], _mm256_sub_ps(_mm256_mul_ps(py, rnz), _mm256_mul_ps(pz, rny)));
-    _mm256_store_ps(J[4], _mm256_sub_ps(_mm256_mul_ps(pz, rnx), _mm256_mul_ps(px, rnz)));
-    _mm256_store_ps(J[5], _mm256_sub_ps(_mm256_mul_ps(px, rny), _mm256_mul_ps(py, rnx)));
-    for (int k = 0; k < 8; ++k) {
-      if (code[k] == kTrackInlier) {
-        const float jk[6] = {J[0][k], J[1][k], J[2][k], J[3][k], J[4][k], J[5][k]};
-        r.add_inlier(e[k], jk);
-      } else {
-        r.add_failure(code[k]);
-      }
+    // The octet's products in two groups of four lanes (pixels x..x+3 pair with x+4..x+7), failed
+    // lanes zeroed: their products add nothing. float -> double is exact.
+    const __m256 inlier = _mm256_castsi256_ps(_mm256_cmpeq_epi32(c, _mm256_set1_epi32(kTrackInlier)));
+    const __m256 jf[6] = {rnx, rny, rnz, _mm256_sub_ps(_mm256_mul_ps(py, rnz), _mm256_mul_ps(pz, rny)),
+                          _mm256_sub_ps(_mm256_mul_ps(pz, rnx), _mm256_mul_ps(px, rnz)),
+                          _mm256_sub_ps(_mm256_mul_ps(px, rny), _mm256_mul_ps(py, rnx))};
+    const __m256 ef = _mm256_and_ps(dot8(rnx, rny, rnz, dx, dy, dz), inlier);
+    const fast_detail::Lane4 ea = _mm256_cvtps_pd(_mm256_castps256_ps128(ef)),
+                             eb = _mm256_cvtps_pd(_mm256_extractf128_ps(ef, 1));
+    fast_detail::Lane4 ja[6], jb[6];
+#pragma GCC unroll 6
+    for (int k = 0; k < 6; ++k) {
+      const __m256 jk = _mm256_and_ps(jf[k], inlier);
+      ja[k] = _mm256_cvtps_pd(_mm256_castps256_ps128(jk));
+      jb[k] = _mm256_cvtps_pd(_mm256_extractf128_ps(jk, 1));
     }
+    fast_detail::add_pair_products(r.acc, 0, ea, ja, eb, jb);
+    const int in_bits = _mm256_movemask_ps(inlier);
+    const int far_bits = _mm256_movemask_ps(_mm256_castsi256_ps(_mm256_cmpeq_epi32(c, _mm256_set1_epi32(kTrackTooFar))));
+    const int mismatch_bits =
+        _mm256_movemask_ps(_mm256_castsi256_ps(_mm256_cmpeq_epi32(c, _mm256_set1_epi32(kTrackNormalMismatch))));
+    inliers += __builtin_popcount(static_cast<unsigned>(in_bits));
+    too_far_count += __builtin_popcount(static_cast<unsigned>(far_bits));
+    mismatch_count += __builtin_popcount(static_cast<unsigned>(mismatch_bits));
+    other_count += 8 - __builtin_popcount(static_cast<unsigned>(in_bits | far_bits | mismatch_bits));
   }
+  r.add_counts(inliers, too_far_count, mismatch_count, other_count);
   return x;
 }
 #endif
@@ -225,7 +235,7 @@ void track_reduce(ReduceSums& out, const Image<Vec3f>& vertex, const Image<Vec3f
   for (int y = 0; y < h; ++y) {
     const Vec3f* v = &vertex.data[static_cast<size_t>(y) * w];
     const Vec3f* n = &normal.data[static_cast<size_t>(y) * w];
-    fast_detail::RowSums r = fast_detail::begin_row(w);
+    fast_detail::RowSums r;
     int x = 0;
 #if HF_HAVE_AVX2_PATHS
     if (avx2) x = track_row_avx2(f, v, n, w, r);
@@ -233,7 +243,7 @@ void track_reduce(ReduceSums& out, const Image<Vec3f>& vertex, const Image<Vec3f
     for (; x < w; ++x) {
       float e, J[6];
       const int code = track_pixel(f, v[x], n[x], e, J);
-      if (code == kTrackInlier) r.add_inlier(e, J);
+      if (code == kTrackInlier) r.add_inlier(x, e, J);
       else r.add_failure(code);
     }
     r.finish(&rows[32 * static_cast<size_t>(y)]);
