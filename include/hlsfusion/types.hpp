@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "hlsfusion/huge_page_allocator.hpp"
 #include "hlsfusion/vec.hpp"
 
 namespace hf {
@@ -102,7 +103,7 @@ struct BrickOccupancy {
 struct Volume {
   int resolution = 0;
   float size_m = 0;
-  std::vector<Voxel> voxels;
+  std::vector<Voxel, HugePageAllocator<Voxel>> voxels;  ///< huge pages: see huge_page_allocator.hpp
   /// Empty-space skipping cache of the fast schedule. fast::integrate keeps it up to date; any
   /// other writer leaves it stale and the next fast::raycast rescans the voxels (mutable: that
   /// raycast takes a const Volume and refreshes the cache after a change, so two threads must
