@@ -57,10 +57,8 @@ slow=(
   HalfSampleFast.EqualsRefOnSyntheticPyramids
   MarchingCubes.RoomSizedVolumeHasTheRoomsArea
   Mm2mSampleFast.EqualsRefOnSyntheticFramesAtEveryRatio
-  Pipeline.DefaultNoisyRunStaysUnderTheAteBound
-  Pipeline.FastScheduleTracksLikeRef
+  Pipeline.DefaultNoisyRunAndTheFastAndHwSchedulesTrackLikeRef
   Pipeline.GarbageFramesRevertThePoseAndTheRunGoesOn
-  Pipeline.HwScheduleTracksLikeRef
   Pipeline.NoiseFreeShortRunTracksEveryFrame
   Pipeline.StaticCameraStaysWithinOneMillimetre
   PreprocessFast.ThreadCountDoesNotChangeAnyKernel

@@ -115,7 +115,9 @@ TEST_P(Interrupt, WritesEveryOutputForTheFramesProcessed) {
   const pid_t pid = spawn("run --synthetic --quiet --ratio 8 --volume-resolution 64 --trajectory " + trajectory() +
                               " --out " + out + " --save-volume " + path("map.vol"),
                           path("log"));
-  ASSERT_TRUE(wait_lines(out + "/trajectory.tum", 12, 120s)) << slurp(path("log"));
+  // Six poses: past the bootstrap (tracking from frame 4), and short under the sanitizers, where
+  // the CLI renders a synthetic frame in ~3 s.
+  ASSERT_TRUE(wait_lines(out + "/trajectory.tum", 6, 120s)) << slurp(path("log"));
   kill(pid, sig);
   const int st = wait_for(pid, 120s);
   ASSERT_TRUE(WIFEXITED(st)) << "status " << st << "\n" << slurp(path("log"));
@@ -129,7 +131,7 @@ TEST_P(Interrupt, WritesEveryOutputForTheFramesProcessed) {
   EXPECT_EQ(j["interrupted"], true);
   EXPECT_EQ(j["interrupt_signal"], sig);
   const int frames = j["frames"].get<int>();
-  EXPECT_GE(frames, 12);
+  EXPECT_GE(frames, 6);
   EXPECT_LT(frames, 880);
   EXPECT_EQ(pose_lines(out + "/trajectory.tum"), frames);
   EXPECT_EQ(j["ate_matched_poses"].get<int>(), frames);

@@ -2,7 +2,6 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
-#include <map>
 #include <memory>
 #include <random>
 #include <vector>
@@ -92,59 +91,43 @@ TEST(Pipeline, NoiseFreeShortRunTracksEveryFrame) {
 // (31 mm voxels): beyond it the model itself would be misregistered, and it leaves room for
 // compiler/platform differences in float rounding without hiding a real regression (a broken
 // kernel gives decimetres, see the garbage-frame test).
-// `schedule`'s run and those of `together` not yet made in this process are made at once, over the
-// same rendered frames (rendering the 240 noisy frames is half of a ref run).
-const RunResult& default_noisy_run(Schedule schedule, const std::vector<Schedule>& together = {}) {
-  static std::map<Schedule, RunResult> cache;
-  if (cache.find(schedule) == cache.end()) {
-    std::vector<Schedule> todo{schedule};
-    for (const Schedule s : together)
-      if (s != schedule && cache.find(s) == cache.end()) todo.push_back(s);
-    io::SyntheticDataset data(test::synthetic_options(true));
-    const std::vector<RunResult> runs = run_frames(data, test::config_for(data.info()), 240, todo);
-    for (size_t k = 0; k < todo.size(); ++k) cache.emplace(todo[k], runs[k]);
+// ref, fast and hw in one test over the same rendered frames: ctest runs every test in a process
+// of its own, so three tests would each redo ref's 240 frames (a minute of CI's two cores apiece)
+// and render the 240 noisy frames again (half of a ref run).
+TEST(Pipeline, DefaultNoisyRunAndTheFastAndHwSchedulesTrackLikeRef) {
+  io::SyntheticDataset data(test::synthetic_options(true));
+  const std::vector<RunResult> runs =
+      run_frames(data, test::config_for(data.info()), 240, {Schedule::ref, Schedule::fast, Schedule::hw});
+  const RunResult &ref = runs[0], &fast = runs[1], &hw = runs[2];
+  auto ate_of = [&](const RunResult& r) {
+    const eval::AteResult a = eval::ate(r.trajectory, data.info().ground_truth);
+    EXPECT_EQ(a.matched, 240u);
+    return a;
+  };
+  const eval::AteResult ref_ate = ate_of(ref);
+  {
+    SCOPED_TRACE("ref stays under the ATE bound");
+    EXPECT_EQ(ref.track_attempts_after_bootstrap, 118);
+    EXPECT_EQ(ref.tracked_after_bootstrap, ref.track_attempts_after_bootstrap);
+    EXPECT_LT(ref_ate.rmse_m, 0.015);
+    EXPECT_LT(ref_ate.max_m, 0.04);
   }
-  return cache.at(schedule);
-}
-
-double ate_rmse(const RunResult& r) {
-  io::SyntheticDataset data(test::synthetic_options(true));
-  const eval::AteResult a = eval::ate(r.trajectory, data.info().ground_truth);
-  EXPECT_EQ(a.matched, 240u);
-  return a.rmse_m;
-}
-
-TEST(Pipeline, DefaultNoisyRunStaysUnderTheAteBound) {
-  const RunResult& r = default_noisy_run(Schedule::ref);
-  EXPECT_EQ(r.track_attempts_after_bootstrap, 118);
-  EXPECT_EQ(r.tracked_after_bootstrap, r.track_attempts_after_bootstrap);
-  io::SyntheticDataset data(test::synthetic_options(true));
-  const eval::AteResult a = eval::ate(r.trajectory, data.info().ground_truth);
-  EXPECT_LT(a.rmse_m, 0.015);
-  EXPECT_LT(a.max_m, 0.04);
-}
-
-// Issue 4: the fast schedule tracks the same frames with ATE within 5 % of ref's.
-TEST(Pipeline, FastScheduleTracksLikeRef) {
-  const RunResult& ref = default_noisy_run(Schedule::ref, {Schedule::fast});
-  const RunResult& fast = default_noisy_run(Schedule::fast);
-  EXPECT_EQ(fast.tracked, ref.tracked);
-  const double ref_ate = ate_rmse(ref), fast_ate = ate_rmse(fast);
-  EXPECT_NEAR(fast_ate, ref_ate, 0.05 * ref_ate) << "ref " << ref_ate << " m, fast " << fast_ate << " m";
-}
-
-// Issue 3: every kernel in hw (C-simulated fixed point) together changes ATE by less than 10 % of
-// ref's and loses no tracked frame.
-TEST(Pipeline, HwScheduleTracksLikeRef) {
-  const RunResult& ref = default_noisy_run(Schedule::ref, {Schedule::hw});
-  const RunResult& hw = default_noisy_run(Schedule::hw);
-  EXPECT_GE(hw.tracked, ref.tracked);
-  // The counts are the pipeline's own: one mm2m_sample per frame in hw, nothing from ref's run.
-  EXPECT_EQ(hw.hw_counts.calls[static_cast<int>(Kernel::mm2m_sample)], 240u);
-  EXPECT_GT(hw.hw_counts.raycast_steps, 0u);
-  EXPECT_EQ(ref.hw_counts.calls[static_cast<int>(Kernel::mm2m_sample)], 0u);
-  const double ref_ate = ate_rmse(ref), hw_ate = ate_rmse(hw);
-  EXPECT_NEAR(hw_ate, ref_ate, 0.10 * ref_ate) << "ref " << ref_ate << " m, hw " << hw_ate << " m";
+  {
+    SCOPED_TRACE("issue 4: fast tracks the same frames with ATE within 5 % of ref's");
+    EXPECT_EQ(fast.tracked, ref.tracked);
+    const double fast_ate = ate_of(fast).rmse_m;
+    EXPECT_NEAR(fast_ate, ref_ate.rmse_m, 0.05 * ref_ate.rmse_m) << "ref " << ref_ate.rmse_m << " m, fast " << fast_ate << " m";
+  }
+  {
+    SCOPED_TRACE("issue 3: every kernel in hw (C-simulated fixed point) changes ATE by < 10 %, loses no frame");
+    EXPECT_GE(hw.tracked, ref.tracked);
+    // The counts are each pipeline's own: one mm2m_sample per frame in hw, nothing in ref's run.
+    EXPECT_EQ(hw.hw_counts.calls[static_cast<int>(Kernel::mm2m_sample)], 240u);
+    EXPECT_GT(hw.hw_counts.raycast_steps, 0u);
+    EXPECT_EQ(ref.hw_counts.calls[static_cast<int>(Kernel::mm2m_sample)], 0u);
+    const double hw_ate = ate_of(hw).rmse_m;
+    EXPECT_NEAR(hw_ate, ref_ate.rmse_m, 0.10 * ref_ate.rmse_m) << "ref " << ref_ate.rmse_m << " m, hw " << hw_ate << " m";
+  }
 }
 
 TEST(Pipeline, GarbageFramesRevertThePoseAndTheRunGoesOn) {
