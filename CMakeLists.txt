@@ -78,6 +78,7 @@ endfunction()
 # two files of one target must not both define a file-local name (an anonymous-namespace or static
 # helper or constant): the build fails on it, and a shared or renamed helper fixes it.
 # -DHF_UNITY=OFF compiles every file on its own, which also checks that each includes what it uses.
+option(HF_PCH "Precompile Eigen and the standard headers for each library (builds without sanitizers)" ON)
 option(HF_UNITY "Unity-build the tests and the CLI, and in sanitizer builds the libraries too" ON)
 function(hf_unity target)
   if(HF_UNITY)
@@ -192,6 +193,15 @@ endif()
 if(HF_SANITIZE OR HF_FUZZ)
   foreach(lib hf_core hf_kernels hf_io hf_eval hf_pipeline hf_fpga)
     hf_unity(${lib})  # see hf_unity
+  endforeach()
+elseif(HF_PCH)
+  # One object per source file, but Eigen and the standard headers every file includes (through
+  # include/hlsfusion/types.hpp) parsed once per library instead of once per file: ~1.5 s of the
+  # 3-4 s each of the ~100 library files took, about a minute of CI's two-core build. The code
+  # generated is that of the same includes written first in each file (nothing here configures
+  # Eigen by macro). -DHF_PCH=OFF compiles without.
+  foreach(lib hf_core hf_kernels hf_io hf_eval hf_pipeline hf_fpga)
+    target_precompile_headers(${lib} PRIVATE <Eigen/Core> <Eigen/Geometry> <algorithm> <cmath> <string> <vector>)
   endforeach()
 endif()
 
