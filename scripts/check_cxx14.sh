@@ -20,18 +20,29 @@ if [ -z "$cxx" ] || ! command -v "$cxx" >/dev/null 2>&1; then
 fi
 # The chapter-5 architectures' synthesizable sources too (src/fpga/arch: the aggregated element, the
 # stages, the tops); their host code (drivers, block design tables) is C++17 like the rest.
-files=(src/kernels/*/*_hw.hpp src/kernels/*/*_top.hpp src/kernels/*/*_top.cpp src/hw/*.hpp src/hw/csim/*.h hls/*/*_tb.cpp
-       src/fpga/arch/arch_element.hpp src/fpga/arch/arch_stages.hpp src/fpga/arch/arch_*_top.hpp
-       src/fpga/arch/arch_*_top.cpp)
+headers=(src/kernels/*/*_hw.hpp src/kernels/*/*_top.hpp src/hw/*.hpp src/hw/csim/*.h src/fpga/arch/arch_element.hpp
+         src/fpga/arch/arch_stages.hpp src/fpga/arch/arch_*_top.hpp)
+sources=(src/kernels/*/*_top.cpp hls/*/*_tb.cpp src/fpga/arch/arch_*_top.cpp)
 flags=(-std=c++14 -fsyntax-only -x c++ -Werror=c++17-extensions -Werror=c++1z-extensions -Wno-unknown-pragmas
        -Wno-pragma-once-outside-header -Isrc -Iinclude -Isrc/hw/csim -DHF_CSIM_OURS=1)
 failed=0
-for f in "${files[@]}"; do
-  if ! out=$("$cxx" "${flags[@]}" "$f" 2>&1); then
-    echo "check_cxx14: FAILED: $f"
+check() {  # one file; on failure its name and the first diagnostics
+  if ! out=$("$cxx" "${flags[@]}" "$1" 2>&1); then
+    echo "check_cxx14: FAILED: $1"
     echo "$out" | head -20
     failed=$((failed + 1))
   fi
-done
-echo "check_cxx14: ${#files[@]} files with $cxx -std=c++14: $failed failed"
+}
+# The sources one by one, as Vitis compiles them (each top or testbench with what it includes).
+for f in "${sources[@]}"; do check "$f"; done
+# The headers in one file that includes them all (most include the same csim headers: one parse
+# instead of one per header, ~2 s instead of ~40); if that fails, each alone, to name the culprit.
+all="$(mktemp --suffix=.cpp)"
+trap 'rm -f "$all"' EXIT
+for f in "${headers[@]}"; do echo "#include \"$PWD/$f\""; done > "$all"
+if ! "$cxx" "${flags[@]}" "$all" > /dev/null 2>&1; then
+  for f in "${headers[@]}"; do check "$f"; done
+  [ "$failed" -gt 0 ] || { check "$all"; }  # fails only together: show that
+fi
+echo "check_cxx14: ${#sources[@]} sources and ${#headers[@]} headers with $cxx -std=c++14: $failed failed"
 [ "$failed" -eq 0 ]
