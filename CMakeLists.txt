@@ -62,7 +62,7 @@ endif()
 # sanitizer build compiles in well under half the time (docs/reliability.md, "Cost in CI"). The
 # libraries and the tests keep CMAKE_CXX_FLAGS_DEBUG's -O1 (scripts/sanitize.sh): the tests'
 # own fixtures (ray-traced frames, Eigen geometry) ran up to 13 times slower at -O0. The Release
-# build precompiles nothing.
+# build precompiles the libraries' headers instead (HF_PCH below).
 function(hf_sanitizer_driver target)
   if(HF_SANITIZE OR HF_FUZZ)
     target_precompile_headers(${target} PRIVATE <Eigen/Core> <Eigen/Geometry> <string> <vector> ${ARGN})

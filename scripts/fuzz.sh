@@ -20,7 +20,8 @@ if ! command -v clang++ > /dev/null; then
 fi
 # The sanitizer build folder of scripts/sanitize.sh (same configuration), so CI compiles the
 # libraries once for both.
-cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_CXX_FLAGS_DEBUG="-O1 -gline-tables-only" \
+source scripts/generator.sh
+cmake -S . -B build-asan $(cmake_generator build-asan) -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_CXX_FLAGS_DEBUG="-O1 -gline-tables-only" \
   -DHF_SANITIZE=ON -DHF_FUZZ=ON >> build-asan.log 2>&1 || { tail -30 build-asan.log; exit 1; }
 cmake --build build-asan -j"$(nproc)" --target fuzzers >> build-asan.log 2>&1 || { tail -50 build-asan.log; exit 1; }
 

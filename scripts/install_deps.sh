@@ -2,7 +2,7 @@
 # Installs the Debian packages hlsfusion builds with, only those that are missing. clang: the
 # C++14 check of what Vitis's clang front end sees (scripts/check_cxx14.sh).
 set -euo pipefail
-packages=(build-essential cmake libeigen3-dev libpng-dev libcli11-dev nlohmann-json3-dev
+packages=(build-essential cmake ninja-build libeigen3-dev libpng-dev libcli11-dev nlohmann-json3-dev
           libgtest-dev libbenchmark-dev libomp-dev libsystemc-dev
           clang libclang-rt-dev)  # clang: the C++14 check (scripts/check_cxx14.sh) and the libFuzzer targets (scripts/fuzz.sh)
 missing=()

@@ -15,7 +15,8 @@ compiler=g++
 debug="-O1 -g1"
 fuzz=OFF
 if command -v clang++ > /dev/null; then compiler=clang++; debug="-O1 -gline-tables-only"; fuzz=ON; fi
-cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_COMPILER="$compiler" -DCMAKE_CXX_FLAGS_DEBUG="$debug" \
+source scripts/generator.sh
+cmake -S . -B build-asan $(cmake_generator build-asan) -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_COMPILER="$compiler" -DCMAKE_CXX_FLAGS_DEBUG="$debug" \
   -DHF_SANITIZE=ON -DHF_FUZZ="$fuzz" > build-asan.log 2>&1 || { tail -30 build-asan.log; exit 1; }
 targets=(hlsfusion test_kernels test_io test_eval test_pipeline test_apps)
 [ "$fuzz" = ON ] && targets+=(fuzzers)  # their seed-replay ctests run with the unit label

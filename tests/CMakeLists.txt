@@ -45,6 +45,12 @@ hf_add_test_folder(hw csim hf_kernels hf_io hf_eval)
 if(NOT HF_VITIS_INCLUDE)
   hf_add_test_folder(hw_csim csim hf_hw_csim ${HF_SYSTEMC_LIBRARY})
   target_include_directories(test_hw_csim SYSTEM PRIVATE ${HF_SYSTEMC_INCLUDE_DIR})
+  # The fixed-point differential test instantiates our ap_fixed for 256 types x 14 conversions
+  # and operations: 38 s of one core at -O2, 18 s at -O0, where it still runs in a few seconds
+  # (the operations are exact integer code: the optimisation level changes no result). Compiled
+  # apart from the folder's unity file, so the rest builds beside it on the other core.
+  set_source_files_properties(hw_csim/systemc_fixed_diff_test.cpp PROPERTIES
+    SKIP_UNITY_BUILD_INCLUSION ON COMPILE_OPTIONS -O0)
 endif()
 # fpga: the multi-kernel architectures C-simulated against the per-kernel hw schedule, and the
 # timed SoC model against the thesis's measured figures
