@@ -8,16 +8,17 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstdlib>
 #include <cstring>
-#include <iomanip>
 #include <limits>
-#include <sstream>
 #include <string>
 #include <vector>
 
 #include "hlsfusion/kernels.hpp"
 #include "io/synthetic/synthetic.hpp"
-#include "kernels/bilateral_filter/bilateral_filter_math.hpp"
+#include "kernels/bilateral_filter/exp_neg_exact.hpp"
+#include "kernels/simd_dispatch.hpp"
 #include "support/compare.hpp"
 
 namespace hf::test {
@@ -65,23 +66,6 @@ const std::vector<RefFrame>& frames() {
 
 std::string frame_name(size_t i) { return "frame " + std::to_string(frames()[i].index); }
 
-/// Bound on |fast - ref| for bilateral_filter, metres. The schedules differ only in the range
-/// weight (table, <= 3e-7 per weight). The output is a weighted mean with sum_w >= 1 (the centre's
-/// own weight), so it moves by at most sum_n |dw_n| |I_n - out|; a neighbour the table weighs
-/// differs from the centre by < 5.7 e_delta (its cut-off), so |I_n - out| < 11.4 e_delta, and
-/// past the cut-off exp(-u) |I_n - out| only shrinks. Plus 2e-6 m for the float rounding of the
-/// sums and the quotient (a few ulps at the sensor's 4.5 m range). Default parameters: 1e-5 m.
-double bilateral_tolerance(const BilateralParams& p) {
-  const int d = 2 * p.radius + 1;
-  return (d * d - 1) * 3e-7 * 11.4 * p.e_delta_m + 2e-6;
-}
-
-std::string sci(double v) {
-  std::ostringstream s;
-  s << std::scientific << std::setprecision(3) << v;
-  return s.str();
-}
-
 /// Runs `fn` with `n` OpenMP threads and restores the previous count.
 template <class Fn>
 void with_threads(int n, Fn fn) {
@@ -99,66 +83,68 @@ bool bitwise_equal(const Image<T>& a, const Image<T>& b) {
          });
 }
 
-/// ref's loop (clamped window, bilateral_pixel) with the table weight in place of exp: what the
-/// fast schedule must reproduce bit for bit, whatever its loop structure.
-template <int D>
-Image<float> ref_with_lut(const Image<float>& in, const BilateralParams& p) {
-  constexpr int r = D / 2;
-  float gs[D];
-  for (int i = 0; i < D; ++i) gs[i] = bilateral_spatial_weight(i - r, p.gaussian_delta);
-  const LutRangeWeight range(1.0f / (2.0f * p.e_delta_m * p.e_delta_m));
-  Image<float> out(in.width, in.height);
-  float win[D][D];
-  for (int y = 0; y < in.height; ++y) {
-    for (int x = 0; x < in.width; ++x) {
-      for (int j = 0; j < D; ++j)
-        for (int i = 0; i < D; ++i)
-          win[j][i] = in(std::clamp(x + i - r, 0, in.width - 1), std::clamp(y + j - r, 0, in.height - 1));
-      out(x, y) = bilateral_pixel<D>(win, gs, range);
-    }
-  }
-  return out;
-}
-
-Image<float> ref_with_lut(const Image<float>& in, const BilateralParams& p) {
-  switch (p.radius) {
-    case 1: return ref_with_lut<3>(in, p);
-    case 2: return ref_with_lut<5>(in, p);
-    default: return ref_with_lut<7>(in, p);
-  }
-}
-
 // ---------------------------------------------------------------------------------------------
-// LutRangeWeight
+// exp_neg_exact: the fast bilateral_filter's range weight, std::exp's floats bit for bit
 
-TEST(LutRangeWeight, WithinStatedErrorOfExp) {
-  // Dense sweep of depth differences for several range sigmas, against exp of the same float
-  // argument in double: the stated bound (bilateral_filter_math.hpp) is 3e-7 absolute.
-  double worst = 0;
-  for (float e_delta : {0.02f, 0.1f, 0.25f, 1.0f}) {
-    const float inv_2sr2 = 1.0f / (2.0f * e_delta * e_delta);
-    const LutRangeWeight lut(inv_2sr2);
-    for (int k = 0; k <= 200000; ++k) {
-      const float d = (k - 100000) * (7.0f * e_delta / 100000);  // |d| up to 7 e_delta, past the cut-off
-      const double exact = std::exp(-static_cast<double>(d * d * inv_2sr2));
-      const double err = std::fabs(lut(d) - exact);
-      worst = std::max(worst, err);
-      ASSERT_LE(err, 3e-7) << "e_delta " << e_delta << ", d " << d;
-    }
+/// Compares both paths (the AVX2 one where the CPU has it) with std::exp(-u) for the given
+/// arguments; returns the number of mismatches and names the first few.
+size_t exp_mismatches(const std::vector<float>& u) {
+  std::vector<float> sse(u.size()), avx2(u.size());
+  fast::exp_neg_exact(u.data(), sse.data(), static_cast<int>(u.size()));
+  const bool has_avx2 = fast::cpu_has_avx2();
+  if (has_avx2) fast::exp_neg_exact_avx2(u.data(), avx2.data(), static_cast<int>(u.size()));
+  size_t bad = 0;
+  for (size_t k = 0; k < u.size(); ++k) {
+    const float want = std::exp(-u[k]);
+    const bool ok = std::memcmp(&want, &sse[k], 4) == 0 && (!has_avx2 || std::memcmp(&want, &avx2[k], 4) == 0);
+    if (!ok && bad++ < 5)
+      ADD_FAILURE() << "u " << std::hexfloat << u[k] << ": std::exp " << want << ", sse " << sse[k]
+                    << (has_avx2 ? ", avx2 " : "") << (has_avx2 ? avx2[k] : 0.0f);
   }
-  EXPECT_GT(worst, 0.0);  // the sweep reached the cut-off and the nodes' rounding
-  RecordProperty("lut_max_abs_error", sci(worst));
+  return bad;
 }
 
-TEST(LutRangeWeight, ExactAtZeroZeroPastCutOffAndForNaN) {
-  const LutRangeWeight lut(50.0f);  // e_delta 0.1 m
-  EXPECT_EQ(lut(0.0f), 1.0f);
-  EXPECT_EQ(lut(0.5656f), lut(-0.5656f));
-  EXPECT_EQ(lut(0.6f), 0.0f);  // u = 18 > 16
-  EXPECT_EQ(lut(1e18f), 0.0f);
-  EXPECT_EQ(lut(std::numeric_limits<float>::infinity()), 0.0f);
-  EXPECT_EQ(lut(std::numeric_limits<float>::quiet_NaN()), 0.0f);
-  EXPECT_GT(lut(0.55f), 0.0f);  // u = 15.1, still inside the table
+TEST(ExpNegExact, EqualsStdExpOverTheFloatsFromZeroTo105) {
+  // Every float u in [0, 105.5] by its bit pattern with a stride (every float with
+  // HF_EXP_EXHAUSTIVE=1: 1.12e9 arguments, about a minute), so every binade and the subnormal
+  // results past u = 87.3 are covered. Checked exhaustively on 2026-12-17 (glibc 2.36, x86-64,
+  // both paths): no mismatch.
+  const char* all = std::getenv("HF_EXP_EXHAUSTIVE");
+  const uint32_t stride = all && std::string(all) == "1" ? 1u : 97u;
+  const float top = 105.5f;
+  uint32_t last;
+  std::memcpy(&last, &top, 4);
+  std::vector<float> u;
+  size_t checked = 0, bad = 0;
+  for (uint64_t b = 0; b <= last; b += stride) {
+    const uint32_t bits = static_cast<uint32_t>(b);
+    float f;
+    std::memcpy(&f, &bits, 4);
+    u.push_back(f);
+    if (u.size() == (1u << 20) || b + stride > last) {
+      bad += exp_mismatches(u);
+      checked += u.size();
+      u.clear();
+    }
+  }
+  EXPECT_EQ(bad, 0u);
+  EXPECT_GT(checked, last / stride);
+  RecordProperty("arguments_checked", std::to_string(checked));
+}
+
+TEST(ExpNegExact, SpecialArgumentsAndEveryLengthAndTail) {
+  const float inf = std::numeric_limits<float>::infinity(), nan = std::numeric_limits<float>::quiet_NaN();
+  // 0 (weight 1), the underflow edges, a no-data neighbour's huge argument, inf, NaN.
+  EXPECT_EQ(exp_mismatches({0.0f, -0.0f, 87.33f, 103.27f, 103.28f, 103.97f, 103.98f, 105.0f, 1e30f, 5e37f, inf}), 0u);
+  std::vector<float> out(1);
+  fast::exp_neg_exact(&nan, out.data(), 1);
+  EXPECT_TRUE(std::isnan(out[0]));  // as std::exp(NaN)
+  // Lengths around the vector widths and the 256-argument chunks, values near many midpoints.
+  for (int n : {1, 2, 3, 4, 5, 7, 8, 9, 15, 16, 17, 255, 256, 257, 513}) {
+    std::vector<float> u(n);
+    for (int k = 0; k < n; ++k) u[k] = 0.001f * static_cast<float>(k * k) + 0.37f * static_cast<float>(k % 5);
+    EXPECT_EQ(exp_mismatches(u), 0u) << "n " << n;
+  }
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -194,49 +180,57 @@ TEST(Mm2mSampleFast, RejectsBadParametersAndImages) {
 // ---------------------------------------------------------------------------------------------
 // bilateral_filter
 
-TEST(BilateralFilterFast, NearRefOnSyntheticFrames) {
-  // Tolerance: bilateral_tolerance (1e-5 m, from the table's error bound). Holes must stay holes
-  // everywhere (validity identical).
-  const double tol = bilateral_tolerance(BilateralParams{});
+TEST(BilateralFilterFast, EqualsRefOnSyntheticFrames) {
+  // The range weights are std::exp's (exp_neg_exact), the interior runs, the no-data sentinel and
+  // the precombined spatial table add bilateral_pixel's floats in its order: no tolerance at all.
+  // Holes, edges and the sensor's noise are in these frames.
   for (size_t i = 0; i < frames().size(); ++i) {
     SCOPED_TRACE(frame_name(i));
     Image<float> fast;
     bilateral_filter(fast, frames()[i].depth, BilateralParams{}, Schedule::fast);
-    const ImageDiff d = diff_images(fast, frames()[i].pyramid[0], tol);
-    EXPECT_TRUE(images_near(fast, frames()[i].pyramid[0], tol));
-    EXPECT_GT(d.compared, static_cast<size_t>(fast.size() / 2));  // a real frame, mostly valid
-    RecordProperty("bilateral_max_abs_m_" + std::to_string(i), sci(d.max_abs));
-    RecordProperty("bilateral_mean_abs_m_" + std::to_string(i), sci(d.mean_abs));
+    EXPECT_TRUE(bitwise_equal(fast, frames()[i].pyramid[0]));
+    EXPECT_GT(diff_images(fast, frames()[i].pyramid[0], 0.0).compared, static_cast<size_t>(fast.size() / 2));
   }
 }
 
-TEST(BilateralFilterFast, OtherRadiiAndSigmasNearRef) {
-  // bilateral_tolerance scales with the window (D^2 - 1 neighbours) and e_delta (the cut-off).
+TEST(BilateralFilterFast, OtherRadiiAndSigmasEqualRef) {
   const Image<float>& in = frames()[1].depth;
   for (int radius : {1, 2, 3}) {
-    for (float e_delta : {0.05f, 0.1f, 0.25f}) {
+    for (float e_delta : {0.01f, 0.05f, 0.1f, 0.25f}) {
       SCOPED_TRACE("radius " + std::to_string(radius) + ", e_delta " + std::to_string(e_delta));
       const BilateralParams p{radius, 4.0f, e_delta};
       Image<float> ref, fast;
       bilateral_filter(ref, in, p, Schedule::ref);
       bilateral_filter(fast, in, p, Schedule::fast);
-      EXPECT_TRUE(images_near(fast, ref, bilateral_tolerance(p)));
+      EXPECT_TRUE(bitwise_equal(fast, ref));
     }
   }
 }
 
-TEST(BilateralFilterFast, EqualsRefLoopWithTableWeightBitForBit) {
-  // Interior runs, the sentinel for holes and the precombined spatial table must add exactly
-  // bilateral_pixel's floats in its order: no tolerance at all against ref's loop with the table.
-  for (size_t i = 0; i < frames().size(); ++i) {
-    for (int radius : {1, 2, 3}) {
-      SCOPED_TRACE(frame_name(i) + ", radius " + std::to_string(radius));
-      const BilateralParams p{radius, 4.0f, 0.1f};
-      Image<float> fast;
-      bilateral_filter(fast, frames()[i].depth, p, Schedule::fast);
-      EXPECT_TRUE(bitwise_equal(fast, ref_with_lut(frames()[i].depth, p)));
+TEST(BilateralFilterFast, NegativeAndNaNPixelsTakeTheDirectPathAndStillEqualRef) {
+  // A pair's weight serves both of its pixels only when no centre is negative or NaN (a negative
+  // centre enters ref's differences raw); such an image takes the per-offset path everywhere.
+  Image<float> in = frames()[0].depth;
+  for (int k = 0; k < 40; ++k) in(7 * k + 3, 5 * k + 2) = -0.25f * static_cast<float>(k % 3 + 1);
+  Image<float> ref, fast;
+  bilateral_filter(ref, in, BilateralParams{}, Schedule::ref);
+  bilateral_filter(fast, in, BilateralParams{}, Schedule::fast);
+  EXPECT_TRUE(bitwise_equal(fast, ref));
+  in(100, 100) = std::numeric_limits<float>::quiet_NaN();
+  bilateral_filter(ref, in, BilateralParams{}, Schedule::ref);
+  bilateral_filter(fast, in, BilateralParams{}, Schedule::fast);
+  size_t nan_pixels = 0;
+  for (size_t k = 0; k < ref.data.size(); ++k) {
+    ASSERT_EQ(std::isnan(fast.data[k]), std::isnan(ref.data[k])) << "pixel " << k;
+    if (std::isnan(ref.data[k])) {
+      ++nan_pixels;
+    } else {
+      ASSERT_EQ(std::memcmp(&fast.data[k], &ref.data[k], 4), 0) << "pixel " << k;
     }
   }
+  // The NaN centre, and the 40 negative centres: 25 cm below every valid neighbour, whose weights
+  // all underflow (0 / 0 in ref too). A NaN neighbour is skipped as no data.
+  EXPECT_EQ(nan_pixels, 41u);
 }
 
 TEST(BilateralFilterFast, TinyImagesHandleTheBorderExactly) {
@@ -251,9 +245,10 @@ TEST(BilateralFilterFast, TinyImagesHandleTheBorderExactly) {
       for (int radius : {1, 3}) {
         SCOPED_TRACE(std::to_string(w) + "x" + std::to_string(h) + ", radius " + std::to_string(radius));
         const BilateralParams p{radius, 4.0f, 0.1f};
-        Image<float> fast;
+        Image<float> ref, fast;
+        bilateral_filter(ref, in, p, Schedule::ref);
         bilateral_filter(fast, in, p, Schedule::fast);
-        ASSERT_TRUE(bitwise_equal(fast, ref_with_lut(in, p)));
+        ASSERT_TRUE(bitwise_equal(fast, ref));
       }
     }
   }
@@ -387,12 +382,10 @@ TEST(PreprocessFast, ThreadCountDoesNotChangeAnyKernel) {
   EXPECT_TRUE(bitwise_equal(n[0], n[1]));
 }
 
-TEST(PreprocessFast, WholeChainStaysCloseToRef) {
-  // All five kernels chained in fast, as the pipeline runs them, against ref's chain. The
-  // bilateral difference (bilateral_tolerance) propagates: half_sample averages it (same bound)
-  // but may flip its 3 e_delta test on a pixel sitting on the threshold (allowed: a tiny
-  // fraction); a vertex d (x', y', 1) moves by |(x', y', 1)| <= 1.3 times the depth's change; a
-  // normal, a cross product of neighbour differences ~1 cm long, by ~1e-3 at most.
+TEST(PreprocessFast, WholeChainEqualsRef) {
+  // All five kernels chained in fast, as the pipeline runs them, against ref's chain: every
+  // kernel but vertex2normal is bit for bit ref's (so are the inputs each sees), vertex2normal is
+  // held to its own bound (1e-6, Vertex2NormalFast above).
   for (size_t i = 0; i < frames().size(); ++i) {
     SCOPED_TRACE(frame_name(i));
     const RefFrame& f = frames()[i];
@@ -401,15 +394,13 @@ TEST(PreprocessFast, WholeChainStaysCloseToRef) {
     mm2m_sample(depth, f.raw.depth, Mm2mParams{2, f.raw.units_per_metre}, Schedule::fast);
     bilateral_filter(pyr[0], depth, BilateralParams{}, Schedule::fast);
     for (int l = 1; l < kLevels; ++l) half_sample(pyr[l], pyr[l - 1], HalfSampleParams{}, Schedule::fast);
-    const NearOptions rare{1e-3, 1e-3};
-    const double tol = bilateral_tolerance(BilateralParams{});
     for (int l = 0; l < kLevels; ++l) {
       SCOPED_TRACE("level " + std::to_string(l));
       depth2vertex(vertex[l], pyr[l], f.K.level(l), Schedule::fast);
       vertex2normal(normal[l], vertex[l], Schedule::fast);
-      EXPECT_TRUE(images_near(pyr[l], f.pyramid[l], tol, l == 0 ? NearOptions{} : rare));
-      EXPECT_TRUE(images_near(vertex[l], f.vertex[l], 1.3 * tol, l == 0 ? NearOptions{} : rare));
-      EXPECT_TRUE(images_near(normal[l], f.normal[l], 1e-3, rare));
+      EXPECT_TRUE(bitwise_equal(pyr[l], f.pyramid[l]));
+      EXPECT_TRUE(bitwise_equal(vertex[l], f.vertex[l]));
+      EXPECT_TRUE(images_near(normal[l], f.normal[l], 1e-6));
     }
   }
 }

@@ -113,10 +113,18 @@ TEST(Pipeline, DefaultNoisyRunAndTheFastAndHwSchedulesTrackLikeRef) {
     EXPECT_LT(ref_ate.max_m, 0.04);
   }
   {
-    SCOPED_TRACE("issue 4: fast tracks the same frames with ATE within 5 % of ref's");
+    // Every fast kernel but track_reduce's sum order is ref's bit for bit (docs/kernels.md); those
+    // last-bit differences of the sums do not survive update_pose's solve into a float pose, so
+    // the whole trajectory is ref's (880 frames on three seeds the same, docs/kernels.md).
+    SCOPED_TRACE("issues 4 and 11: fast follows ref's trajectory pose for pose");
     EXPECT_EQ(fast.tracked, ref.tracked);
+    ASSERT_EQ(fast.trajectory.size(), ref.trajectory.size());
+    size_t differing = 0;
+    for (size_t i = 0; i < ref.trajectory.size(); ++i)
+      differing += !(fast.trajectory[i].pose == ref.trajectory[i].pose);
+    EXPECT_EQ(differing, 0u) << "poses differing from ref's";
     const double fast_ate = ate_of(fast).rmse_m;
-    EXPECT_NEAR(fast_ate, ref_ate.rmse_m, 0.05 * ref_ate.rmse_m) << "ref " << ref_ate.rmse_m << " m, fast " << fast_ate << " m";
+    EXPECT_EQ(fast_ate, ref_ate.rmse_m);
   }
   {
     SCOPED_TRACE("issue 3: every kernel in hw (C-simulated fixed point) changes ATE by < 10 %, loses no frame");

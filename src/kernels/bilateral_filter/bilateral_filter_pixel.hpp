@@ -1,7 +1,7 @@
 #pragma once
 // The bilateral filter's per-window equations without the standard library, so the hw
 // schedule's include closure stays synthesizable (bilateral_filter_math.hpp includes this and
-// adds the float-only helpers ref and fast use: exact exp, the exp table).
+// adds the float-only helpers ref and fast use: the spatial and range weights by std::exp).
 
 namespace hf {
 
