@@ -52,9 +52,14 @@ struct Loops {
   /// sum_w += g w, sum_wd += g w p over n pixels (p: the neighbours as term_depth).
   void (*add_terms)(float* __restrict sum_w, float* __restrict sum_wd, const float* __restrict neighbour,
                     const float* __restrict weight, int n, float g_ij);
-  /// u = (term_depth(a) - term_depth(b))^2 inv_2sr2 over n pixels: a pair's (or a term's) argument.
-  void (*arguments)(float* __restrict u, const float* __restrict a, const float* __restrict b, int n,
-                    float inv_2sr2);
+  /// u = range.argument(term_depth(a) - b) over n pixels: a term's argument, the centre b raw as
+  /// in ref's d = pix - centre.
+  void (*term_arguments)(float* __restrict u, const float* __restrict a, const float* __restrict b, int n,
+                         ExactRangeWeight<float> range);
+  /// u = range.argument(term_depth(a) - term_depth(b)): a pair's argument, the same whichever of the
+  /// two is the centre (both valid), 0 weight where either is no data.
+  void (*pair_arguments)(float* __restrict u, const float* __restrict a, const float* __restrict b, int n,
+                         ExactRangeWeight<float> range);
   ExpNeg exp_neg;
 };
 
@@ -69,35 +74,36 @@ __attribute__((always_inline)) inline void add_terms_body(float* __restrict sum_
   }
 }
 
+template <bool kPair>
 __attribute__((always_inline)) inline void arguments_body(float* __restrict u, const float* __restrict a,
-                                                          const float* __restrict b, int n, float inv_2sr2) {
+                                                          const float* __restrict b, int n,
+                                                          ExactRangeWeight<float> range) {
 #pragma omp simd
-  for (int k = 0; k < n; ++k) {
-    const float d = term_depth(a[k]) - term_depth(b[k]);
-    u[k] = d * d * inv_2sr2;
-  }
+  for (int k = 0; k < n; ++k) u[k] = range.argument(term_depth(a[k]) - (kPair ? term_depth(b[k]) : b[k]));
 }
 
 void add_terms_sse(float* __restrict sum_w, float* __restrict sum_wd, const float* __restrict neighbour,
                    const float* __restrict weight, int n, float g_ij) {
   add_terms_body(sum_w, sum_wd, neighbour, weight, n, g_ij);
 }
+template <bool kPair>
 void arguments_sse(float* __restrict u, const float* __restrict a, const float* __restrict b, int n,
-                   float inv_2sr2) {
-  arguments_body(u, a, b, n, inv_2sr2);
+                   ExactRangeWeight<float> range) {
+  arguments_body<kPair>(u, a, b, n, range);
 }
 HF_TARGET_AVX2 void add_terms_avx2(float* __restrict sum_w, float* __restrict sum_wd, const float* __restrict neighbour,
                                    const float* __restrict weight, int n, float g_ij) {
   add_terms_body(sum_w, sum_wd, neighbour, weight, n, g_ij);
 }
+template <bool kPair>
 HF_TARGET_AVX2 void arguments_avx2(float* __restrict u, const float* __restrict a, const float* __restrict b, int n,
-                                   float inv_2sr2) {
-  arguments_body(u, a, b, n, inv_2sr2);
+                                   ExactRangeWeight<float> range) {
+  arguments_body<kPair>(u, a, b, n, range);
 }
 
 Loops loops() {
-  if (use_avx2()) return {add_terms_avx2, arguments_avx2, exp_neg_exact_avx2};
-  return {add_terms_sse, arguments_sse, exp_neg_exact};
+  if (use_avx2()) return {add_terms_avx2, arguments_avx2<false>, arguments_avx2<true>, exp_neg_exact_avx2};
+  return {add_terms_sse, arguments_sse<false>, arguments_sse<true>, exp_neg_exact};
 }
 
 /// Everything one call shares: the image, the weights, the loops.
@@ -118,13 +124,21 @@ struct Filter {
   const float* row(int y) const { return src + static_cast<size_t>(y) * w; }
 
   /// The pair rows of one thread: weights of (y, x) with (y + dj, x + di), for the last r + 1
-  /// rows, each over x in [0, w) (entries whose partner lies outside the image are not written).
+  /// rows, each over x in [0, w) (entries whose partner lies outside the image are not written),
+  /// and a row of arguments. In the thread's scratch, kept from call to call (grown only for a
+  /// wider image), so frames allocate nothing.
   struct PairRows {
     int w;
-    std::vector<float> weight, u;
-    explicit PairRows(int width)
-        : w(width), weight(static_cast<size_t>(kForward) * (r + 1) * width), u(static_cast<size_t>(width)) {}
-    float* at(int o, int y) { return weight.data() + (static_cast<size_t>(o) * (r + 1) + y % (r + 1)) * w; }
+    float* weight;
+    float* u;
+    explicit PairRows(int width) : w(width) {
+      static thread_local std::vector<float> scratch;
+      const size_t rows = static_cast<size_t>(kForward) * (r + 1) * width;
+      if (scratch.size() < rows + width) scratch.resize(rows + width);
+      weight = scratch.data();
+      u = weight + rows;
+    }
+    float* at(int o, int y) { return weight + (static_cast<size_t>(o) * (r + 1) + y % (r + 1)) * w; }
   };
 
   /// Fills the pair rows of row y (offsets whose partner row exists).
@@ -134,8 +148,8 @@ struct Filter {
         const int lo = std::max(0, -di), hi = std::min(w, w - di);
         if (hi <= lo) continue;
         float* out = pr.at(forward_index(dj, di), y);
-        fn.arguments(pr.u.data(), row(y + dj) + lo + di, row(y) + lo, hi - lo, range.inv_2sr2);
-        fn.exp_neg(pr.u.data(), out + lo, hi - lo);
+        fn.pair_arguments(pr.u, row(y + dj) + lo + di, row(y) + lo, hi - lo, range);
+        fn.exp_neg(pr.u, out + lo, hi - lo);
       }
   }
 
@@ -181,22 +195,13 @@ struct Filter {
       for (int j = 0; j < D; ++j)
         for (int i = 0; i < D; ++i) {
           const float* neighbour = rows[j] + xs + i - r;
-          // The centre enters raw, as in ref's d = pix - centre (a valid centre is its own term_depth).
-          fn.arguments(u, neighbour, c, n, range.inv_2sr2);
-          for (int k = 0; k < n; ++k) u[k] = c[k] > 0.0f ? u[k] : raw_argument(neighbour[k], c[k]);
+          fn.term_arguments(u, neighbour, c, n, range);
           fn.exp_neg(u, weight, n);
           fn.add_terms(sum_w, sum_wd, neighbour, weight, n, g[j][i]);
         }
       for (int k = 0; k < n; ++k) o[xs + k] = bilateral_normalise(c[k], sum_w[k], sum_wd[k]);
     }
   }
-  /// ref's argument for a centre that is no data itself (its output is 0 or, for a negative
-  /// centre, ref's weighted mean of the valid neighbours).
-  float raw_argument(float neighbour, float centre) const {
-    const float d = term_depth(neighbour) - centre;
-    return d * d * range.inv_2sr2;
-  }
-
   /// The columns whose window leaves the image: ref's clamped window and bilateral_pixel.
   void border(int y, int x) const {
     float win[D][D];

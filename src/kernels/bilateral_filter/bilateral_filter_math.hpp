@@ -16,7 +16,9 @@ inline float bilateral_spatial_weight(int offset, float gaussian_delta) {
 template <class T>
 struct ExactRangeWeight {
   T inv_2sr2;
-  T operator()(T diff) const { return static_cast<T>(std::exp(-static_cast<float>(diff * diff * inv_2sr2))); }
+  /// u = d^2 / (2 e_delta^2), the exponent's argument (fast takes exp(-u) of many at once).
+  T argument(T diff) const { return diff * diff * inv_2sr2; }
+  T operator()(T diff) const { return static_cast<T>(std::exp(-static_cast<float>(argument(diff)))); }
 };
 
 /// Stand-in depth for a no-data neighbour (I_n <= 0, or NaN) where a schedule vectorises across
