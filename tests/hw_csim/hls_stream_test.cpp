@@ -86,4 +86,27 @@ TEST(HlsStream, LeftoverDataIsRecorded) {
   EXPECT_EQ(hls::csim::last_leftover(), "hls::stream 'x' destroyed with 1 element(s) left");
 }
 
+// The storage is a chain of recycled blocks (hls_stream.h): order and size must survive a FIFO
+// that never drains crossing many blocks, a drained one starting over in the block it keeps, and
+// elements that own memory (std::string: constructed and destroyed in place).
+TEST(HlsStream, StaysInOrderAcrossBlocksAndDrains) {
+  hls::stream<std::string> s("interleaved");
+  long written = 0, read = 0;
+  for (int step = 0; step < 20000; ++step) {  // three in, two out: never empty, grows slowly
+    for (int k = 0; k < 3; ++k) s.write(std::to_string(written++));
+    for (int k = 0; k < 2; ++k) ASSERT_EQ(s.read(), std::to_string(read++));
+    ASSERT_EQ(s.size(), static_cast<size_t>(written - read));
+  }
+  std::string v;
+  while (s.read_nb(v)) ASSERT_EQ(v, std::to_string(read++));
+  EXPECT_EQ(read, written);
+  EXPECT_TRUE(s.empty());
+  for (int frame = 0; frame < 3; ++frame) {  // drained and refilled, as a stream reused per frame
+    for (int k = 0; k < 5000; ++k) s << std::to_string(k);
+    EXPECT_EQ(s.size(), 5000u);
+    for (int k = 0; k < 5000; ++k) ASSERT_EQ(s.read(), std::to_string(k));
+    EXPECT_TRUE(s.empty());
+  }
+}
+
 }  // namespace

@@ -7,7 +7,7 @@
 #include <atomic>
 #include <cstddef>
 #include <cstdio>
-#include <deque>
+#include <new>
 #include <mutex>
 #include <stdexcept>
 #include <string>
@@ -58,13 +58,80 @@ inline std::string last_leftover() {
   return l.last;
 }
 
+namespace detail {
+/// A block of a stream's elements. Blocks come from a per-thread pool of their element type and
+/// go back to it, never to the heap: a C-simulated frame pushes and pops hundreds of thousands of
+/// elements through locally created streams, and std::deque's malloc/free of a 512-byte block
+/// every few elements (and the page faults of the memory the heap gave back in between) were a
+/// tenth of a C-simulated SLAM frame.
+template <class T>
+struct fifo_block {
+  static constexpr std::size_t capacity = sizeof(T) >= 256 ? 16 : 4096 / sizeof(T);
+  fifo_block* next = nullptr;
+  alignas(T) unsigned char storage[capacity * sizeof(T)];
+  T* slot(std::size_t i) { return reinterpret_cast<T*>(storage) + i; }
+};
+
+template <class T>
+class fifo_block_pool {
+ public:
+  /// A block from this thread's pool (a new one when it is empty).
+  static fifo_block<T>* acquire() {
+    fifo_block_pool* p = of_this_thread();
+    if (p && p->free_) {
+      fifo_block<T>* b = p->free_;
+      p->free_ = b->next;
+      b->next = nullptr;
+      return b;
+    }
+    return new fifo_block<T>();
+  }
+  /// Back to this thread's pool (to the heap once the thread's pool is gone: a stream destroyed
+  /// during the thread's exit).
+  static void release(fifo_block<T>* b) {
+    fifo_block_pool* p = of_this_thread();
+    if (!p) {
+      delete b;
+      return;
+    }
+    b->next = p->free_;
+    p->free_ = b;
+  }
+
+ private:
+  ~fifo_block_pool() {
+    while (free_) {
+      fifo_block<T>* b = free_;
+      free_ = b->next;
+      delete b;
+    }
+    gone() = true;
+  }
+  static bool& gone() {  // trivially destructible, so readable after the pool's destructor ran
+    static thread_local bool g = false;
+    return g;
+  }
+  static fifo_block_pool* of_this_thread() {
+    if (gone()) return nullptr;
+    static thread_local fifo_block_pool pool;
+    return &pool;
+  }
+
+  fifo_block<T>* free_ = nullptr;
+};
+}  // namespace detail
+
 }  // namespace csim
 
 /// FIFO channel between the processes of a DATAFLOW region. DEPTH (0: unspecified) only
 /// informs full(): a sequential C-simulation runs each process to completion, so a producer
 /// writes a whole frame before its consumer starts and writes can never be allowed to block.
+/// The elements live in a chain of blocks (csim::detail::fifo_block) recycled per thread.
 template <class T, int DEPTH = 0>
 class stream {
+  using block = csim::detail::fifo_block<T>;
+  using pool = csim::detail::fifo_block_pool<T>;
+
  public:
   stream() : name_(csim::detail::next_name()) {}
   explicit stream(const char* name) : name_(name ? name : csim::detail::next_name()) {}
@@ -72,19 +139,33 @@ class stream {
   stream(const stream&) = delete;  // as in Vitis: a stream is a channel, not a value
   stream& operator=(const stream&) = delete;
   ~stream() {
-    if (!q_.empty()) csim::detail::record_leftover(name_, q_.size());
+    if (!empty()) csim::detail::record_leftover(name_, size_);
+    while (size_ > 0) pop_front();
+    if (head_) pool::release(head_);
   }
 
-  bool empty() const { return q_.empty(); }
+  bool empty() const { return size_ == 0; }
   /// True only when a depth was given and that many elements are queued.
-  bool full() const { return DEPTH > 0 && q_.size() >= std::size_t(DEPTH); }
-  std::size_t size() const { return q_.size(); }
+  bool full() const { return DEPTH > 0 && size_ >= std::size_t(DEPTH); }
+  std::size_t size() const { return size_; }
   const std::string& name() const { return name_; }
 
-  void write(const T& v) { q_.push_back(v); }
+  void write(const T& v) {
+    if (!tail_) {
+      head_ = tail_ = pool::acquire();
+      head_index_ = tail_index_ = 0;
+    } else if (tail_index_ == block::capacity) {
+      tail_->next = pool::acquire();
+      tail_ = tail_->next;
+      tail_index_ = 0;
+    }
+    new (tail_->slot(tail_index_)) T(v);
+    ++tail_index_;
+    ++size_;
+  }
   /// Never fails in C-simulation (see the class comment).
   bool write_nb(const T& v) {
-    q_.push_back(v);
+    write(v);
     return true;
   }
   stream& operator<<(const T& v) {
@@ -93,17 +174,17 @@ class stream {
   }
 
   T read() {
-    if (q_.empty()) throw csim::stream_error("hls::stream '" + name_ + "': read while empty");
-    T v = std::move(q_.front());
-    q_.pop_front();
+    if (empty()) throw csim::stream_error("hls::stream '" + name_ + "': read while empty");
+    T v = std::move(*head_->slot(head_index_));
+    pop_front();
     return v;
   }
   void read(T& v) { v = read(); }
   /// False (and v unchanged) when empty.
   bool read_nb(T& v) {
-    if (q_.empty()) return false;
-    v = std::move(q_.front());
-    q_.pop_front();
+    if (empty()) return false;
+    v = std::move(*head_->slot(head_index_));
+    pop_front();
     return true;
   }
   stream& operator>>(T& v) {
@@ -112,7 +193,25 @@ class stream {
   }
 
  private:
-  std::deque<T> q_;
+  // Destroys the oldest element; a block left behind goes back to the pool, and a stream that
+  // drains starts again at the front of the block it keeps.
+  void pop_front() {
+    head_->slot(head_index_)->~T();
+    ++head_index_;
+    --size_;
+    if (size_ == 0) {  // then head_ is tail_: keep it and start at its front again
+      head_index_ = tail_index_ = 0;
+    } else if (head_index_ == block::capacity) {
+      block* done = head_;
+      head_ = head_->next;
+      head_index_ = 0;
+      pool::release(done);
+    }
+  }
+
+  block* head_ = nullptr;  // the oldest element is head_->slot(head_index_)
+  block* tail_ = nullptr;  // the next write goes to tail_->slot(tail_index_)
+  std::size_t head_index_ = 0, tail_index_ = 0, size_ = 0;
   std::string name_;
 };
 
