@@ -144,6 +144,17 @@ if(HF_FUZZ)
   file(GLOB HF_IO_SYNTHETIC_SRC CONFIGURE_DEPENDS src/io/synthetic/*.cpp)
   set_source_files_properties(${HF_IO_SYNTHETIC_SRC} PROPERTIES COMPILE_OPTIONS -fno-sanitize=fuzzer-no-link)
 endif()
+# In a sanitizer build the synthetic renderer's arithmetic (scene, its layout, the camera paths, the
+# ray marcher) is compiled without the sanitizers and optimised: it reads nothing from outside and
+# is checked in the Release suite, while instrumented at -O1 its sphere tracing of 640x480 frames,
+# the renders and the reconstruction score of every synthetic CLI run were most of the sanitizer
+# suite's time. The dataset that reads a trajectory file (synthetic_dataset.cpp,
+# shared_file_search.cpp) stays instrumented.
+if(HF_SANITIZE)
+  foreach(f renderer scene scene_layout camera_paths)
+    set_property(SOURCE src/io/synthetic/${f}.cpp APPEND PROPERTY COMPILE_OPTIONS -fno-sanitize=address,undefined -O2)
+  endforeach()
+endif()
 
 # hf_eval: trajectory and reconstruction scoring, mesh extraction
 file(GLOB_RECURSE HF_EVAL_SRC CONFIGURE_DEPENDS src/eval/*.cpp)

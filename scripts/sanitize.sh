@@ -26,73 +26,32 @@ echo "sanitize: built ${targets[*]} with $compiler -fsanitize=address,undefined"
 # halt_on_error: a UBSan report is a failure, not a line in a log nobody reads.
 export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:${ASAN_OPTIONS:-}"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1:${UBSAN_OPTIONS:-}"
-# Left to the Release run: each of these took over 15 s under ASan here (synthetic frames
-# rendered by the dozen, full-size fast-vs-ref comparisons, CLI runs of many frames), together
-# over half an hour; the code paths they cover are the ones the tests kept here run on smaller
-# inputs. Measured on the 2-core machine (docs/reliability.md).
+# Left to the Release run: each of these took 2 s or more under the sanitizers here (CLI runs of
+# many frames, hw C-simulation, full-size fast-vs-ref comparisons; together 276 s of one core on
+# 2026-12-24, the pipeline test 176 s of it); the code paths they cover are the ones the tests kept
+# here run on smaller inputs. The 39 others that were once on this list (synthetic frames rendered
+# by the dozen) came back when the renderer went uninstrumented (CMakeLists.txt, HF_SANITIZE): 31 s
+# of one core together. Measured on the 2-core machine (docs/reliability.md).
 slow=(
-  BilateralFilterFast.EqualsRefLoopWithTableWeightBitForBit
-  BilateralFilterFast.NearRefOnSyntheticFrames
-  BilateralFilterFast.OtherRadiiAndSigmasNearRef
-  BilateralFilterFast.SameResultForAnyThreadCountAndReusesItsBuffer
-  BilateralFilterFast.TinyImagesHandleTheBorderExactly
-  Cli.ConfigFileValuesAreUsedAndFlagsOverrideThem
   Cli.EvalScoresARunsMeshAgainstTheSyntheticScene
   Cli.FpgaFullPredictsBothPartsFromARunOfTheSequence
   Cli.FpgaFullRunsOnADatasetAndDrawsTheFrame
   Cli.FpgaSelectGivesTheEquationsAndTheModelsOptimum
-  Cli.InitPoseAutoRuns
-  Cli.KernelsAccuracyWritesTheContractJson
   Cli.KernelsEndToEndWritesTheContractJson
-  Cli.RunHwListPutsThoseKernelsInHw
-  Cli.RunScheduleHwKeepsCpuKernelsOnRef
   Cli.SynthThenRunOnTheTumFolderThenEval
-  Cli.SyntheticRunWritesEveryOutput
-  Depth2VertexFast.EqualsRefOnSyntheticPyramids
-  FastTrackOnRealFrames.FusedSumsMatchRefTrackThenReduce
-  FastTrackOnRealFrames.IcpConvergesToRefPose
-  FastTrackOnRealFrames.ReduceMatchesRef
-  FastTrackOnRealFrames.SumsDoNotDependOnThreadCount
-  FastTrackOnRealFrames.TrackEqualsRefPerPixel
-  FastTrackOnRealFrames.UpdateAndCheckPoseEqualRef
-  HalfSampleFast.EqualsRefOnSyntheticPyramids
   MarchingCubes.RoomSizedVolumeHasTheRoomsArea
-  Mm2mSampleFast.EqualsRefOnSyntheticFramesAtEveryRatio
   Pipeline.DefaultNoisyRunAndTheFastAndHwSchedulesTrackLikeRef
   Pipeline.GarbageFramesRevertThePoseAndTheRunGoesOn
   Pipeline.NoiseFreeShortRunTracksEveryFrame
   Pipeline.StaticCameraStaysWithinOneMillimetre
-  PreprocessFast.ThreadCountDoesNotChangeAnyKernel
-  PreprocessFast.WholeChainStaysCloseToRef
-  ReconstructionError.MillionVerticesAgainstManySamples
-  Reliability.ASecondSignalExitsAtOnce
   Reliability.CameraOutsideTheVolumeIsWarnedAtStart
   Reliability.GarbageFramesInASequence
   Reliability.HwRunWritesAllItsOutputs
-  Reliability.KillNineLeavesACompleteTrajectory
   Reliability.SavedMapsContinueAndRender
   Robustness.ALoadedMapContinuesTheRun
   Robustness.FastIsIdenticalForOneTwoAndFourThreads
   Robustness.GarbageFramesAreLostThenTrackingRecovers
-  SyntheticNoise.DepthErrorStdMatchesTheDisparityModel
-  SyntheticNoise.ProjectorShadowsFallOnTheFarSideOfDepthEdges
-  SyntheticRender.CullingMatchesBruteForce
-  SyntheticRender.EveryTwentiethViewIsMostlyValidWithoutNoise
-  SyntheticRender.FrameTimeOnOneCore
-  SyntheticRender.FramesAreDeterministicAcrossRunsAndThreadCounts
-  SyntheticRender.NoiseFreeDepthMatchesAnalyticPlanes
-  SyntheticScene.SdfIsOneLipschitzAndBoundsTheSurfaceDistance
-  SyntheticScene.SurfaceSamplesLieOnTheSurface
-  SyntheticScene.SurfaceSamplesSkipHiddenContactFaces
-  SyntheticTumRoundTrip.ReaderGivesIdenticalFrames
-  Vertex2NormalFast.NearRefOnSyntheticPyramids
-  Vertex2NormalFast.TinyImagesClampLikeRef
-  VolumeFast.DirectVoxelWritesNeedInvalidateOccupancy
   VolumeFast.IntegrateMatchesRefVoxelForVoxelOverFrames
-  VolumeFast.OddResolutionsMatchRef
-  VolumeFast.RaycastMatchesRefFromTrackedAndFreshPoses
-  VolumeFast.RaycastMatchesRefInEveryDirection
-  VolumeFast.ResetEmptiesTheCache
   VolumeFast.StaleCacheIsRebuiltAfterRefIntegrate
 )
 exclude="NOT_BUILT|hls_target|hls_sources_compile_as_cxx14|^($(IFS='|'; echo "${slow[*]}"))\$"
