@@ -198,8 +198,6 @@ TEST_F(Cli, InitPoseAutoRuns) {
   ASSERT_EQ(r.status, 0) << r.output;
 }
 
-}  // namespace
-
 // ---- the hw schedule: run --schedule hw / --hw, kernels --accuracy / --end-to-end -------------
 
 nlohmann::json read_json(const std::string& path) {
@@ -401,3 +399,5 @@ TEST_F(Cli, FpgaResourcesTablesBothPartsBesideTheThesis) {
   EXPECT_GT(fs::file_size(path("r.md")), 500u);
   EXPECT_EQ(hlsfusion("fpga --resources --part virtex2").status, 2);
 }
+
+}  // namespace

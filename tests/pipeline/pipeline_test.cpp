@@ -1,6 +1,7 @@
 // End-to-end tests of the KinectFusion loop on the synthetic room sequence.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <memory>
 #include <random>
@@ -16,23 +17,28 @@ namespace {
 struct RunResult {
   Trajectory trajectory;
   int tracked = 0, track_attempts_after_bootstrap = 0, tracked_after_bootstrap = 0;
+  std::vector<bool> frame_tracked;  ///< per frame: tracking ran and was accepted
   hw::HwCounters hw_counts;  ///< the pipeline's own hw context after the run
 };
 
-/// Runs one pipeline per schedule over the same first `n` frames, each frame read (for the
-/// synthetic sequence: rendered) once and given to every pipeline in turn.
-std::vector<RunResult> run_frames(io::Dataset& data, const Config& cfg, size_t n, const std::vector<Schedule>& schedules) {
+/// One pipeline per schedule, schedule k over the first frames[k] frames; each frame read (for the
+/// synthetic sequence: rendered) once and given to every pipeline still running.
+std::vector<RunResult> run_frames(io::Dataset& data, const Config& cfg, const std::vector<size_t>& frames,
+                                  const std::vector<Schedule>& schedules) {
   std::vector<std::unique_ptr<Pipeline>> pipelines;
   for (const Schedule s : schedules) pipelines.push_back(std::make_unique<Pipeline>(cfg, ScheduleTable(s)));
   std::vector<RunResult> results(schedules.size());
+  const size_t n = *std::max_element(frames.begin(), frames.end());
   for (size_t i = 0; i < n; ++i) {
     const DepthFrame f = data.frame(i);
     for (size_t k = 0; k < pipelines.size(); ++k) {
+      if (i >= frames[k]) continue;
       RunResult& r = results[k];
       const FrameResult fr = pipelines[k]->process(f);
       EXPECT_TRUE(fr.pose.allFinite()) << "frame " << i << ", schedule " << schedule_name(schedules[k]);
       r.trajectory.push_back({f.timestamp_s, fr.pose.cast<double>()});
       r.tracked += fr.track.ok;
+      r.frame_tracked.push_back(fr.track.ok);
       // Frames 0..3 have no model to track against yet (raycast starts at frame 3).
       if (i >= 4 && fr.track.ran) {
         ++r.track_attempts_after_bootstrap;
@@ -45,7 +51,7 @@ std::vector<RunResult> run_frames(io::Dataset& data, const Config& cfg, size_t n
 }
 
 RunResult run_frames(io::Dataset& data, const Config& cfg, size_t n, Schedule schedule = Schedule::ref) {
-  return run_frames(data, cfg, n, std::vector<Schedule>{schedule}).front();
+  return run_frames(data, cfg, std::vector<size_t>{n}, std::vector<Schedule>{schedule}).front();
 }
 
 TEST(Pipeline, StaticCameraStaysWithinOneMillimetre) {
@@ -93,20 +99,24 @@ TEST(Pipeline, NoiseFreeShortRunTracksEveryFrame) {
 // kernel gives decimetres, see the garbage-frame test).
 // ref, fast and hw in one test over the same rendered frames: ctest runs every test in a process
 // of its own, so three tests would each redo ref's 240 frames (a minute of CI's two cores apiece)
-// and render the 240 noisy frames again (half of a ref run).
+// and render the 240 noisy frames again (half of a ref run). hw runs the first 120 of them (60
+// trackings and integrations, every kernel C-simulated in fixed point inside the loop): its
+// C-simulation was most of this test's time, the longest of the suite.
 TEST(Pipeline, DefaultNoisyRunAndTheFastAndHwSchedulesTrackLikeRef) {
+  constexpr size_t kFrames = 240, kHwFrames = 120;
   io::SyntheticDataset data(test::synthetic_options(true));
-  const std::vector<RunResult> runs =
-      run_frames(data, test::config_for(data.info()), 240, {Schedule::ref, Schedule::fast, Schedule::hw});
+  const std::vector<RunResult> runs = run_frames(data, test::config_for(data.info()), {kFrames, kFrames, kHwFrames},
+                                                 {Schedule::ref, Schedule::fast, Schedule::hw});
   const RunResult &ref = runs[0], &fast = runs[1], &hw = runs[2];
-  auto ate_of = [&](const RunResult& r) {
-    const eval::AteResult a = eval::ate(r.trajectory, data.info().ground_truth);
-    EXPECT_EQ(a.matched, 240u);
+  auto ate_of = [&](const Trajectory& t) {
+    const eval::AteResult a = eval::ate(t, data.info().ground_truth);
+    EXPECT_EQ(a.matched, t.size());
     return a;
   };
-  const eval::AteResult ref_ate = ate_of(ref);
+  const eval::AteResult ref_ate = ate_of(ref.trajectory);
   {
     SCOPED_TRACE("ref stays under the ATE bound");
+    EXPECT_EQ(ref.trajectory.size(), kFrames);
     EXPECT_EQ(ref.track_attempts_after_bootstrap, 118);
     EXPECT_EQ(ref.tracked_after_bootstrap, ref.track_attempts_after_bootstrap);
     EXPECT_LT(ref_ate.rmse_m, 0.015);
@@ -123,18 +133,23 @@ TEST(Pipeline, DefaultNoisyRunAndTheFastAndHwSchedulesTrackLikeRef) {
     for (size_t i = 0; i < ref.trajectory.size(); ++i)
       differing += !(fast.trajectory[i].pose == ref.trajectory[i].pose);
     EXPECT_EQ(differing, 0u) << "poses differing from ref's";
-    const double fast_ate = ate_of(fast).rmse_m;
-    EXPECT_EQ(fast_ate, ref_ate.rmse_m);
+    EXPECT_EQ(ate_of(fast.trajectory).rmse_m, ref_ate.rmse_m);
   }
   {
     SCOPED_TRACE("issue 3: every kernel in hw (C-simulated fixed point) changes ATE by < 10 %, loses no frame");
-    EXPECT_GE(hw.tracked, ref.tracked);
+    ASSERT_EQ(hw.trajectory.size(), kHwFrames);
+    const Trajectory ref_part(ref.trajectory.begin(), ref.trajectory.begin() + kHwFrames);
+    const int ref_part_tracked = static_cast<int>(
+        std::count(ref.frame_tracked.begin(), ref.frame_tracked.begin() + kHwFrames, true));
+    EXPECT_GE(hw.tracked, ref_part_tracked);
     // The counts are each pipeline's own: one mm2m_sample per frame in hw, nothing in ref's run.
-    EXPECT_EQ(hw.hw_counts.calls[static_cast<int>(Kernel::mm2m_sample)], 240u);
+    EXPECT_EQ(hw.hw_counts.calls[static_cast<int>(Kernel::mm2m_sample)], kHwFrames);
     EXPECT_GT(hw.hw_counts.raycast_steps, 0u);
     EXPECT_EQ(ref.hw_counts.calls[static_cast<int>(Kernel::mm2m_sample)], 0u);
-    const double hw_ate = ate_of(hw).rmse_m;
-    EXPECT_NEAR(hw_ate, ref_ate.rmse_m, 0.10 * ref_ate.rmse_m) << "ref " << ref_ate.rmse_m << " m, hw " << hw_ate << " m";
+    const double ref_part_ate = ate_of(ref_part).rmse_m, hw_ate = ate_of(hw.trajectory).rmse_m;
+    EXPECT_NEAR(hw_ate, ref_part_ate, 0.10 * ref_part_ate) << "ref " << ref_part_ate << " m, hw " << hw_ate << " m";
+    std::printf("over the first %zu frames: ATE rmse ref %.5f m, hw %.5f m; tracked ref %d, hw %d\n", kHwFrames,
+                ref_part_ate, hw_ate, ref_part_tracked, hw.tracked);
   }
 }
 
