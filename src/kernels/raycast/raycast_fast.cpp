@@ -501,17 +501,21 @@ HF_TARGET_AVX2 void march_packet(const MarchContext& c, const uint32_t* packed, 
     jumping |= 1u << k;
   }
   {
-    // The first jumps: t += step while t + step stays below the limit, all lanes together.
-    __m256 T = _mm256_load_ps(t);
+    // The first jumps: t += step while t + step stays below the limit, all lanes together. Each
+    // lane's terms t_k = fl(t_(k-1) + step) increase, so the one it stops at is its last term
+    // below the limit: the additions run on unconditionally (one dependent addition per step)
+    // and the last term below the limit is kept beside them, off that chain, instead of a blend
+    // on it. Lanes not jumping have limit 0 and t >= 0, so they keep their t.
     const __m256 S = _mm256_load_ps(step), L = _mm256_load_ps(limit);
-    __m256 go = lane_mask(jumping);
-    while (_mm256_movemask_ps(go)) {
-      const __m256 next = _mm256_add_ps(T, S);
-      go = _mm256_and_ps(go, _mm256_cmp_ps(next, L, _CMP_LT_OQ));
-      T = _mm256_blendv_ps(T, next, go);
+    __m256 kept = _mm256_load_ps(t), run = kept;
+    for (;;) {
+      run = _mm256_add_ps(run, S);
+      const __m256 below = _mm256_cmp_ps(run, L, _CMP_LT_OQ);
+      if (!_mm256_movemask_ps(below)) break;
+      kept = _mm256_blendv_ps(kept, run, below);
     }
-    _mm256_store_ps(t, T);
-    _mm256_store_ps(t_prev, T);
+    _mm256_store_ps(t, kept);
+    _mm256_store_ps(t_prev, kept);
   }
   const __m256 ox = _mm256_set1_ps(c.origin.x), oy = _mm256_set1_ps(c.origin.y), oz = _mm256_set1_ps(c.origin.z),
                inv_voxel = _mm256_set1_ps(c.inv_voxel), half = _mm256_set1_ps(0.5f), zero = _mm256_setzero_ps(),
