@@ -526,12 +526,14 @@ HF_TARGET_AVX2 void march_packet(const MarchContext& c, const uint32_t* packed, 
   __m256 T = _mm256_load_ps(t), S = _mm256_load_ps(step), F = _mm256_load_ps(f_t), P = _mm256_load_ps(t_prev),
          KN = _mm256_cmp_ps(_mm256_load_ps(known), zero, _CMP_NEQ_OQ);
   while (active) {
-    // for (t += step; t < t_far; ...): the lanes still marching take their next sample.
-    __m256 lanes = lane_mask(active);
-    T = _mm256_blendv_ps(T, _mm256_add_ps(T, S), lanes);
-    active &= static_cast<unsigned>(_mm256_movemask_ps(_mm256_and_ps(lanes, _mm256_cmp_ps(T, TF, _CMP_LT_OQ))));
+    // for (t += step; t < t_far; ...): the lanes still marching take their next sample. Every
+    // lane adds its step, so that the addition does not wait for the mask; a lane that has
+    // finished never reads its t again (its cell is clamped into the volume and its loads and
+    // interpolations are masked off like before).
+    T = _mm256_add_ps(T, S);
+    active &= static_cast<unsigned>(_mm256_movemask_ps(_mm256_cmp_ps(T, TF, _CMP_LT_OQ)));
     if (!active) break;
-    lanes = lane_mask(active);
+    const __m256 lanes = lane_mask(active);
     // far(t): the tile bound, else the sample's cell, brick and sub-brick.
     const __m256 qx = _mm256_add_ps(ox, _mm256_mul_ps(DX, T)), qy = _mm256_add_ps(oy, _mm256_mul_ps(DY, T)),
                  qz = _mm256_add_ps(oz, _mm256_mul_ps(DZ, T));
@@ -607,7 +609,12 @@ HF_TARGET_AVX2 void march_packet(const MarchContext& c, const uint32_t* packed, 
       }
       active &= ~crossing;
     }
-    S = _mm256_blendv_ps(S, fine, _mm256_and_ps(E, _mm256_cmp_ps(f_tt, skip, _CMP_LT_OQ)));
+    // The switch to fine steps happens once per ray: taken as a branch, so that in the usual
+    // case the next t (t + step) does not wait for this sample's value and the next samples'
+    // loads can start while it is interpolated.
+    const unsigned to_fine = static_cast<unsigned>(_mm256_movemask_ps(_mm256_and_ps(
+        _mm256_and_ps(E, _mm256_cmp_ps(f_tt, skip, _CMP_LT_OQ)), _mm256_cmp_ps(S, fine, _CMP_NEQ_UQ))));
+    if (to_fine) S = _mm256_blendv_ps(S, fine, lane_mask(to_fine));
     F = _mm256_blendv_ps(F, f_tt, E);
     KN = _mm256_or_ps(KN, E);
     P = _mm256_blendv_ps(P, T, E);
