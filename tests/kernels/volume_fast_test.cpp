@@ -308,17 +308,22 @@ TEST(VolumeFast, RaycastMatchesRefInEveryDirection) {
     const Eigen::Vector3d axis(r() - 0.5, r() - 0.5, r() - 0.5);
     const Pose cam = to_pose(translation(0.05 * r(), 0.05 * r(), 0.05 * r()) * views[2 * i] *
                              rotation(3 * M_PI / 180 * r(), axis));
-    Maps f, r;
-    raycast(f.vertex, f.normal, kW, kH, vol, K, cam, {}, Schedule::fast);
-    raycast(r.vertex, r.normal, kW, kH, vol, K, cam, {}, Schedule::ref);
-    for (const Vec3f& n : r.normal.data) r.hits += valid_normal(n);
-    SCOPED_TRACE("pose " + std::to_string(i));
-    EXPECT_GT(r.hits, kW * kH / 2) << "the pose must see fused surfaces";
-    NearOptions opt;
-    opt.max_fraction_mismatch = kExact ? 0.0 : 1e-3;
-    opt.max_fraction_over = kExact ? 0.0 : 1e-3;
-    EXPECT_TRUE(images_near(f.vertex, r.vertex, kExact ? 0.0 : 1e-3, opt));
-    EXPECT_TRUE(images_near(f.normal, r.normal, kExact ? 0.0 : 1e-2, opt));
+    // The default planes, then rays from the camera's centre and from behind it (a near plane
+    // of 0 or below: march lanes start at t <= 0) with a short far plane.
+    const RaycastParams planes[] = {{}, {0.1f, 0.0f, 2.0f}, {0.1f, -0.3f, 2.5f}};
+    for (const RaycastParams& p : planes) {
+      Maps f, r;
+      raycast(f.vertex, f.normal, kW, kH, vol, K, cam, p, Schedule::fast);
+      raycast(r.vertex, r.normal, kW, kH, vol, K, cam, p, Schedule::ref);
+      for (const Vec3f& n : r.normal.data) r.hits += valid_normal(n);
+      SCOPED_TRACE("pose " + std::to_string(i) + ", near " + std::to_string(p.near_m));
+      EXPECT_GT(r.hits, kW * kH / 4) << "the pose must see fused surfaces";
+      NearOptions opt;
+      opt.max_fraction_mismatch = kExact ? 0.0 : 1e-3;
+      opt.max_fraction_over = kExact ? 0.0 : 1e-3;
+      EXPECT_TRUE(images_near(f.vertex, r.vertex, kExact ? 0.0 : 1e-3, opt));
+      EXPECT_TRUE(images_near(f.normal, r.normal, kExact ? 0.0 : 1e-2, opt));
+    }
   }
 }
 

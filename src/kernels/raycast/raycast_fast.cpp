@@ -479,7 +479,8 @@ HF_TARGET_AVX2 void march_packet(const MarchContext& c, const uint32_t* packed, 
     // The tile bound as the largest float at or below it: t below that is below the bound.
     const float b = static_cast<float>(rays[k].tile_bound);
     bound[k] = static_cast<double>(b) <= rays[k].tile_bound ? b : std::nextafter(b, -kInf);
-    t[k] = step[k] = f_t[k] = t_prev[k] = known[k] = limit[k] = 0;
+    t[k] = step[k] = f_t[k] = t_prev[k] = known[k] = 0;
+    limit[k] = -kInf;  // not jumping (set below where the lane jumps): no term is below it
     if (!(live >> k & 1)) continue;
     // raycast_march_skipping's first sample, as it is written there.
     const float tk = t_near[k];
@@ -505,7 +506,7 @@ HF_TARGET_AVX2 void march_packet(const MarchContext& c, const uint32_t* packed, 
     // lane's terms t_k = fl(t_(k-1) + step) increase, so the one it stops at is its last term
     // below the limit: the additions run on unconditionally (one dependent addition per step)
     // and the last term below the limit is kept beside them, off that chain, instead of a blend
-    // on it. Lanes not jumping have limit 0 and t >= 0, so they keep their t.
+    // on it. Lanes not jumping have limit -inf, so they keep their t.
     const __m256 S = _mm256_load_ps(step), L = _mm256_load_ps(limit);
     __m256 kept = _mm256_load_ps(t), run = kept;
     for (;;) {
