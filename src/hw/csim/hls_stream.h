@@ -175,16 +175,13 @@ class stream {
 
   T read() {
     if (empty()) throw csim::stream_error("hls::stream '" + name_ + "': read while empty");
-    T v = std::move(*head_->slot(head_index_));
-    pop_front();
-    return v;
+    return take_front();
   }
   void read(T& v) { v = read(); }
   /// False (and v unchanged) when empty.
   bool read_nb(T& v) {
     if (empty()) return false;
-    v = std::move(*head_->slot(head_index_));
-    pop_front();
+    v = take_front();
     return true;
   }
   stream& operator>>(T& v) {
@@ -193,6 +190,12 @@ class stream {
   }
 
  private:
+  // The oldest element, moved out and removed (the stream is not empty).
+  T take_front() {
+    T v = std::move(*head_->slot(head_index_));
+    pop_front();
+    return v;
+  }
   // Destroys the oldest element; a block left behind goes back to the pool, and a stream that
   // drains starts again at the front of the block it keeps.
   void pop_front() {
