@@ -1,6 +1,9 @@
 // Google Benchmark microbenchmarks: every kernel under every schedule on real synthetic frames
 // (320x240 compute size, 256^3 volume after 8 integrated frames). ctest label `bench`; not part
 // of the default test command. Run: build/bin/bench_kernels [--benchmark_filter=raycast]
+// BM_integrate_dense / BM_raycast_dense: the same frames in a 4.8 m volume (18.75 mm voxels, the
+// configuration of `hlsfusion bench --volume-size 4.8 --init-pose 0.5,0.5,0.16`), where integrate
+// visits about 4x the voxels and the raycast takes more samples per ray.
 #include <benchmark/benchmark.h>
 
 #include <memory>
@@ -17,16 +20,17 @@ struct Inputs {
   DepthFrame frame;
   Image<float> depth, filtered, half;
   Image<Vec3f> vertex, normal, model_vertex, model_normal;
-  Volume volume{256, 8.0f};
+  Volume volume;
   Pose pose;
 
-  Inputs() {
+  /// The volume's side in metres and the camera's start as fractions of it (the CLI's --init-pose).
+  Inputs(float volume_size_m, const Eigen::Vector3f& start_fraction) : volume(256, volume_size_m) {
     io::SyntheticOptions o;
     o.trajectory_path = io::default_trajectory_path();
     io::SyntheticDataset data(o);
     K = data.info().camera.scaled(2);
     Pose p0 = Pose::Identity();
-    p0.topRightCorner<3, 1>() = Eigen::Vector3f(4.0f, 4.0f, 1.2f);  // the synthetic suggested start
+    p0.topRightCorner<3, 1>() = start_fraction * volume_size_m;
     const Eigen::Matrix4d gt0_inv = data.info().ground_truth[0].pose.inverse();
     for (int i = 0; i < 8; ++i) {
       frame = data.frame(i);
@@ -45,7 +49,11 @@ struct Inputs {
 }  // namespace
 
 Inputs& inputs() {
-  static Inputs in;
+  static Inputs in(8.0f, Eigen::Vector3f(0.5f, 0.5f, 0.15f));  // the synthetic suggested start
+  return in;
+}
+Inputs& dense_inputs() {
+  static Inputs in(4.8f, Eigen::Vector3f(0.5f, 0.5f, 0.16f));
   return in;
 }
 
@@ -81,16 +89,18 @@ void BM_track_reduce(benchmark::State& st) {
     track_reduce(sums, scratch, in.vertex, in.normal, in.model_vertex, in.model_normal, in.pose, in.pose, in.K, {},
                  schedule_of(st));
 }
-void BM_integrate(benchmark::State& st) {
-  Inputs& in = inputs();
+void time_integrate(benchmark::State& st, const Inputs& in) {
   Volume vol = in.volume;
   for (auto _ : st) integrate(vol, in.depth, in.K, in.pose, {}, schedule_of(st));
 }
-void BM_raycast(benchmark::State& st) {
-  Inputs& in = inputs();
+void time_raycast(benchmark::State& st, const Inputs& in) {
   Image<Vec3f> v, n;
   for (auto _ : st) raycast(v, n, in.depth.width, in.depth.height, in.volume, in.K, in.pose, {}, schedule_of(st));
 }
+void BM_integrate(benchmark::State& st) { time_integrate(st, inputs()); }
+void BM_raycast(benchmark::State& st) { time_raycast(st, inputs()); }
+void BM_integrate_dense(benchmark::State& st) { time_integrate(st, dense_inputs()); }
+void BM_raycast_dense(benchmark::State& st) { time_raycast(st, dense_inputs()); }
 
 #define HF_BENCH(fn) \
   BENCHMARK(fn)->Arg(static_cast<int>(Schedule::ref))->Arg(static_cast<int>(Schedule::fast))->Unit(benchmark::kMillisecond)
@@ -102,12 +112,15 @@ HF_BENCH(BM_vertex2normal);
 HF_BENCH(BM_track_reduce);
 HF_BENCH(BM_integrate);
 HF_BENCH(BM_raycast);
+HF_BENCH(BM_integrate_dense);
+HF_BENCH(BM_raycast_dense);
 
 }  // namespace
 }  // namespace hf
 
 int main(int argc, char** argv) {
   hf::inputs();  // build the inputs (renders and integrates 8 frames) before anything is timed
+  hf::dense_inputs();
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
   benchmark::RunSpecifiedBenchmarks();
