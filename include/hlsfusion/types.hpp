@@ -98,6 +98,18 @@ struct BrickOccupancy {
   }
 };
 
+/// Which 8^3 bricks fast::integrate may leave alone (src/kernels/integrate/integrate_saturation.hpp):
+/// flag 1 when every voxel of the brick sits at weight `weight` with a tsdf that integrate's
+/// free-space update (f = 1) leaves unchanged, so a frame that sees only depths more than mu
+/// beyond the brick changes none of its voxels. 1 byte per brick (32 KiB for 256^3).
+struct SaturatedBricks {
+  int bricks = 0;       ///< bricks per side: ceil(resolution / 8)
+  int weight = -1;      ///< the max_weight the flags describe
+  bool valid = false;   ///< false: fast::integrate rescans the voxels before trusting a flag
+  std::vector<uint8_t> flags;
+  long long skipped_last_call = 0;  ///< brick slabs the last fast::integrate left alone (a statistic)
+};
+
 /// Cube of resolution^3 voxels covering [0, size_m]^3 in volume (world) coordinates.
 /// Voxel (x, y, z) has its centre at ((x, y, z) + 0.5) * voxel_size_m() and index x + y*N + z*N*N.
 struct Volume {
@@ -111,6 +123,9 @@ struct Volume {
   /// Writing voxels through the non-const at() marks it stale; code that writes `voxels` directly
   /// (or keeps a Voxel& across a fast raycast) must call invalidate_occupancy() afterwards.
   mutable BrickOccupancy occupancy;
+  /// fast::integrate's cache of bricks its update cannot change; stale after any other write,
+  /// exactly when `occupancy` is (at(), invalidate_occupancy(), reset()).
+  mutable SaturatedBricks saturated;
 
   Volume() = default;
   Volume(int res, float size) : resolution(res), size_m(size), voxels(static_cast<size_t>(res) * res * res) {
@@ -123,16 +138,20 @@ struct Volume {
   }
   /// Mutable access may change the voxel, so it marks the occupancy cache stale.
   Voxel& at(int x, int y, int z) {
-    occupancy.masks_valid = false;
+    invalidate_occupancy();
     return voxels[index(x, y, z)];
   }
   const Voxel& at(int x, int y, int z) const { return voxels[index(x, y, z)]; }
   void reset() {
     std::fill(voxels.begin(), voxels.end(), Voxel{});
     occupancy.reset(resolution);
+    saturated.valid = false;
   }
-  /// Tells the fast raycast that voxels changed behind its back (see `occupancy`).
-  void invalidate_occupancy() const { occupancy.masks_valid = false; }
+  /// Tells the fast kernels that voxels changed behind their back (see `occupancy`, `saturated`).
+  void invalidate_occupancy() const {
+    occupancy.masks_valid = false;
+    saturated.valid = false;
+  }
 };
 
 /// One depth frame as a sensor delivers it: raw uint16 units, `units_per_metre` of them per metre

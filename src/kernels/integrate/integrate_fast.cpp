@@ -18,6 +18,7 @@
 
 #include "kernels/fast.hpp"
 #include "kernels/integrate/integrate_math.hpp"
+#include "kernels/integrate/integrate_saturation.hpp"
 #include "kernels/raycast/raycast_math.hpp"
 #include "kernels/input_checks.hpp"
 #include "kernels/simd_dispatch.hpp"
@@ -32,6 +33,8 @@ namespace {
 constexpr int kRows = 8;  // rows of voxels per parallel task: a whole number of sub-bricks
 constexpr int kSubBrickShift = BrickOccupancy::kSubShift;
 static_assert(kRows % (1 << kSubBrickShift) == 0, "a sub-brick's masks must have a single writer");
+constexpr int kBrickShift = BrickOccupancy::kShift;
+static_assert(kRows == 1 << kBrickShift, "a block of rows is one row of saturated bricks (single writer)");
 
 /// Half-open range [lo, hi) of voxel x indices; empty when lo >= hi.
 struct Span {
@@ -92,10 +95,14 @@ struct BlockScratch {
   std::vector<int> iu, iv;        // its pixel, iu = -1 when it fails ref's pixel tests
   std::vector<Span> span;         // x range to visit in slice z
   std::vector<Span> needed;       // hull of span[z..n): positions that must still be advanced
+  std::vector<uint8_t> skip;      // per brick of the current slab: saturated and free in this frame
+  std::vector<uint8_t> touched;   // per brick of the current slab: may have been updated
   int n = 0;
   void size_for(int res) {
     if (n != res) {
       n = res;
+      skip.assign(static_cast<size_t>((res + (1 << kBrickShift) - 1) >> kBrickShift), 0);
+      touched.assign(skip.size(), 0);
       const size_t cells = static_cast<size_t>(kRows) * res, spans = static_cast<size_t>(kRows) * (res + 1);
       px.assign(cells, 0);
       py.assign(cells, 0);
@@ -288,6 +295,7 @@ void integrate(Volume& vol, const Image<float>& depth, const Intrinsics& K, cons
                const IntegrateParams& p) {
   check_volume_shape("integrate", vol);
   check_image_shape("integrate", "depth image", depth);
+  vol.saturated.skipped_last_call = 0;
   const int n = vol.resolution;
   const float vs = vol.voxel_size_m();
   const Rigid<float> world_to_cam = to_rigid(Pose(pose.inverse()));
@@ -333,17 +341,17 @@ void integrate(Volume& vol, const Image<float>& depth, const Intrinsics& K, cons
   const double fx = K.fx, fy = K.fy, cu = K.cx + 0.5, cv = K.cy + 0.5;
   const double coef = std::fabs(fx) + std::fabs(fy) + std::fabs(K.cx) + std::fabs(K.cy) + max_u + max_v + 2;
   const double margin = coef * delta + (1e-3 + 1e-6 * coef) * mag;
+  double P0[3], E[3][3];  // exact camera-frame centre of voxel (x, y, z): P0 + E (x, y, z)
+  for (int i = 0; i < 3; ++i) {
+    P0[i] = world_to_cam.t[i];
+    for (int j = 0; j < 3; ++j) {
+      P0[i] += world_to_cam.r[i][j] * 0.5 * vs;
+      E[i][j] = world_to_cam.r[i][j] * static_cast<double>(vs);
+    }
+  }
   Frustum fr;
   fr.n = n;
   {
-    double P0[3], E[3][3];
-    for (int i = 0; i < 3; ++i) {
-      P0[i] = world_to_cam.t[i];
-      for (int j = 0; j < 3; ++j) {
-        P0[i] += world_to_cam.r[i][j] * 0.5 * vs;
-        E[i][j] = world_to_cam.r[i][j] * static_cast<double>(vs);
-      }
-    }
     fr.add({0, 0, 1}, -(1e-4 - delta), P0, E);  // pc.z >= 1e-4
     if (std::isfinite(d_max) && std::isfinite(mu))  // not beyond the deepest pixel + mu
       fr.add({0, 0, -1}, static_cast<double>(d_max) + std::fabs(static_cast<double>(mu)) + delta + 1e-3, P0, E);
@@ -365,12 +373,37 @@ void integrate(Volume& vol, const Image<float>& depth, const Intrinsics& K, cons
   const bool avx2 = use_avx2();
   static thread_local BlockScratch scratch;
 
+  // Saturated bricks (integrate_saturation.hpp) that see only free space this frame are skipped;
+  // every other brick the frame may touch loses its flag and is tested again after its slab.
+  // The proof needs mu > 0 (f = 1 beyond mu).
+  const bool skip_saturated = mu > 0 && std::isfinite(mu);
+  const int nb = (n + (1 << kBrickShift) - 1) >> kBrickShift;
+  uint8_t* saturated = nullptr;
+  static thread_local DepthTileMinima tiles;
+  FreeSpaceTest free_test{};
+  const FreeSpaceFixedPoints* fixed = nullptr;
+  if (skip_saturated) {
+    fixed = &free_space_fixed_points(p.max_weight);
+    SaturatedBricks& sat = vol.saturated;
+    if (!sat.valid || sat.weight != p.max_weight || sat.bricks != nb ||
+        sat.flags.size() != static_cast<size_t>(nb) * nb * nb)
+      rescan_saturated(vol, *fixed);
+    saturated = sat.flags.data();
+    tiles.build(depth);
+    free_test = FreeSpaceTest{{P0[0], P0[1], P0[2]}, {{E[0][0], E[0][1], E[0][2]}, {E[1][0], E[1][1], E[1][2]},
+                              {E[2][0], E[2][1], E[2][2]}}, delta, fx, fy, cu, cv, depth.width, depth.height,
+                              static_cast<double>(mu), &tiles};
+  } else {
+    vol.saturated.valid = false;  // this call's changes are not tracked
+  }
+
   // A thread owns a block of kRows rows, so each sub-brick's mask has a single writer, and walks
   // it slice by slice: the block's rows of one slice are kRows KiB-sized rows side by side in
   // memory. Results do not depend on the thread count or the order: every voxel is computed by
   // itself, its position carried along z by ref's additions.
   const int blocks = (n + kRows - 1) / kRows;
-#pragma omp parallel for schedule(dynamic, 1)
+  long long skipped = 0;
+#pragma omp parallel for schedule(dynamic, 1) reduction(+ : skipped)
   for (int block = 0; block < blocks; ++block) {
     BlockScratch& s = scratch;
     s.size_for(n);
@@ -400,7 +433,39 @@ void integrate(Volume& vol, const Image<float>& depth, const Intrinsics& K, cons
         px[x] = pc.x, py[x] = pc.y, pz[x] = pc.z;
       }
     }
+    const int by = y0 >> kBrickShift;
+    bool slab_skips = false;  // whether the current slab skips any brick
     for (int z = 0; z < block_end; ++z) {
+      const int bz = z >> kBrickShift;
+      uint8_t* saturated_row = saturated ? saturated + (static_cast<size_t>(bz) * nb + by) * nb : nullptr;
+      if (saturated_row && (z & ((1 << kBrickShift) - 1)) == 0) {
+        // A new slab of bricks: which of them this frame leaves alone, which it may change.
+        std::fill(s.skip.begin(), s.skip.end(), 0);
+        slab_skips = false;
+        std::fill(s.touched.begin(), s.touched.end(), 0);
+        const int z1 = std::min(block_end, z + (1 << kBrickShift));
+        Span hull{n, 0};  // of the slab's spans: the bricks it visits lie within
+        for (int r = 0; r < rows; ++r)
+          for (int zz = z; zz < std::min(z1, z_end[r]); ++zz) {
+            const Span sp = s.span[static_cast<size_t>(r) * (n + 1) + zz];
+            if (!sp.empty()) hull = Span{std::min(hull.lo, sp.lo), std::max(hull.hi, sp.hi)};
+          }
+        const int b_lo = hull.lo >> kBrickShift, b_hi = hull.empty() ? b_lo : ((hull.hi - 1) >> kBrickShift) + 1;
+        for (int b = b_lo; b < b_hi; ++b) {
+          s.touched[b] = 1;
+          if (!saturated_row[b]) continue;
+          const int x0 = b << kBrickShift;
+          if (free_test.all_free(x0, std::min(n, x0 + (1 << kBrickShift)) - 1, y0, y0 + rows - 1, z,
+                                 std::min(n, z + (1 << kBrickShift)) - 1)) {
+            s.skip[b] = 1;
+            s.touched[b] = 0;
+            slab_skips = true;
+            ++skipped;
+          } else {
+            saturated_row[b] = 0;  // it may change: tested again once the slab is done
+          }
+        }
+      }
       for (int r = 0; r < rows; ++r) {
         if (z >= z_end[r]) continue;
         const int y = y0 + r;
@@ -411,11 +476,23 @@ void integrate(Volume& vol, const Image<float>& depth, const Intrinsics& K, cons
         int *iu = &s.iu[static_cast<size_t>(r) * n], *iv = &s.iv[static_cast<size_t>(r) * n];
         Voxel* row = voxels + static_cast<size_t>(z) * n * n + static_cast<size_t>(y) * n;
         uint8_t* mask_row = masks ? masks + (static_cast<size_t>(z >> kSubBrickShift) * ns + (y >> kSubBrickShift)) * ns : nullptr;
-        int x0 = sp.lo;
+        // The span's runs of bricks that are not skipped.
+        const bool skips = slab_skips && saturated_row;
+        for (int lo = sp.lo; lo < sp.hi;) {
+          if (skips && s.skip[lo >> kBrickShift]) {
+            lo = std::min(sp.hi, ((lo >> kBrickShift) + 1) << kBrickShift);
+            continue;
+          }
+          int hi = lo;
+          while (hi < sp.hi && !(skips && s.skip[hi >> kBrickShift]))
+            hi = skips ? std::min(sp.hi, ((hi >> kBrickShift) + 1) << kBrickShift) : sp.hi;
+          int x0 = lo;
 #if HF_HAVE_AVX2_PATHS
-        if (avx2) x0 = update_row_avx2(row, px, py, pz, sp.lo, sp.hi, rc, mask_row, y, z);
+          if (avx2) x0 = update_row_avx2(row, px, py, pz, lo, hi, rc, mask_row, y, z);
 #endif
-        update_row(row, px, py, pz, iu, iv, x0, sp.hi, rc, mask_row, y, z);
+          update_row(row, px, py, pz, iu, iv, x0, hi, rc, mask_row, y, z);
+          lo = hi;
+        }
         // ref's pc = pc + dz, for the positions later slices still read.
 #if HF_HAVE_AVX2_PATHS
         if (avx2) {
@@ -425,9 +502,17 @@ void integrate(Volume& vol, const Image<float>& depth, const Intrinsics& K, cons
 #endif
         advance(px, py, pz, nd.lo, nd.hi, dz);
       }
+      if (saturated_row && ((z & ((1 << kBrickShift) - 1)) == (1 << kBrickShift) - 1 || z == block_end - 1)) {
+        // The slab is done: the bricks it may have changed are saturated again or not.
+        const Voxel* first = voxels + vol.index(0, by << kBrickShift, bz << kBrickShift);
+        for (int b = 0; b < nb; ++b)  // most fail at their first voxel, tested inline
+          if (s.touched[b] && !saturated_row[b] && fixed->voxel_saturated(first[b << kBrickShift]))
+            saturated_row[b] = brick_saturated(vol, b, by, bz, *fixed);
+      }
     }
   }
   if (track_occupancy) occ.cells_valid = false;
+  vol.saturated.skipped_last_call = skipped;
 }
 
 }  // namespace hf::fast
