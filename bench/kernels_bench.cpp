@@ -4,6 +4,9 @@
 // BM_integrate_dense / BM_raycast_dense: the same frames in a 4.8 m volume (18.75 mm voxels, the
 // configuration of `hlsfusion bench --volume-size 4.8 --init-pose 0.5,0.5,0.16`), where integrate
 // visits about 4x the voxels and the raycast takes more samples per ray.
+// BM_integrate_saturated: the 4.8 m volume after its last frame was integrated 100 more times,
+// so that its free space sits at the weight cap: the state of a long run over a room seen
+// many times, where fast integrate skips saturated bricks (integrate_saturation.hpp).
 #include <benchmark/benchmark.h>
 
 #include <memory>
@@ -56,6 +59,15 @@ Inputs& dense_inputs() {
   static Inputs in(4.8f, Eigen::Vector3f(0.5f, 0.5f, 0.16f));
   return in;
 }
+const Volume& saturated_volume() {
+  static const Volume vol = [] {
+    const Inputs& in = dense_inputs();
+    Volume v = in.volume;
+    for (int i = 0; i < 100; ++i) integrate(v, in.depth, in.K, in.pose, {}, Schedule::fast);
+    return v;
+  }();
+  return vol;
+}
 
 namespace {
 
@@ -89,17 +101,18 @@ void BM_track_reduce(benchmark::State& st) {
     track_reduce(sums, scratch, in.vertex, in.normal, in.model_vertex, in.model_normal, in.pose, in.pose, in.K, {},
                  schedule_of(st));
 }
-void time_integrate(benchmark::State& st, const Inputs& in) {
-  Volume vol = in.volume;
+void time_integrate(benchmark::State& st, const Inputs& in, const Volume& start) {
+  Volume vol = start;
   for (auto _ : st) integrate(vol, in.depth, in.K, in.pose, {}, schedule_of(st));
 }
 void time_raycast(benchmark::State& st, const Inputs& in) {
   Image<Vec3f> v, n;
   for (auto _ : st) raycast(v, n, in.depth.width, in.depth.height, in.volume, in.K, in.pose, {}, schedule_of(st));
 }
-void BM_integrate(benchmark::State& st) { time_integrate(st, inputs()); }
+void BM_integrate(benchmark::State& st) { time_integrate(st, inputs(), inputs().volume); }
 void BM_raycast(benchmark::State& st) { time_raycast(st, inputs()); }
-void BM_integrate_dense(benchmark::State& st) { time_integrate(st, dense_inputs()); }
+void BM_integrate_dense(benchmark::State& st) { time_integrate(st, dense_inputs(), dense_inputs().volume); }
+void BM_integrate_saturated(benchmark::State& st) { time_integrate(st, dense_inputs(), saturated_volume()); }
 void BM_raycast_dense(benchmark::State& st) { time_raycast(st, dense_inputs()); }
 
 #define HF_BENCH(fn) \
@@ -114,6 +127,7 @@ HF_BENCH(BM_integrate);
 HF_BENCH(BM_raycast);
 HF_BENCH(BM_integrate_dense);
 HF_BENCH(BM_raycast_dense);
+HF_BENCH(BM_integrate_saturated);
 
 }  // namespace
 }  // namespace hf

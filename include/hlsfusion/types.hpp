@@ -108,6 +108,8 @@ struct SaturatedBricks {
   bool valid = false;   ///< false: fast::integrate rescans the voxels before trusting a flag
   std::vector<uint8_t> flags;
   long long skipped_last_call = 0;  ///< brick slabs the last fast::integrate left alone (a statistic)
+  /// Per brick: the voxel (0-511, x fastest) that last failed the test, where the next starts.
+  std::vector<uint16_t> witness;
 };
 
 /// Cube of resolution^3 voxels covering [0, size_m]^3 in volume (world) coordinates.

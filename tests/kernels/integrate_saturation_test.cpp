@@ -102,10 +102,10 @@ TEST(IntegrateSaturation, SkippedBricksLeaveRefsVoxelsOnAWall) {
     SCOPED_TRACE(avx2 ? "AVX2 rows" : "SSE / scalar rows");
     fast::set_avx2_allowed(avx2);
     Volume by_ref(kRes, 4.0f), by_fast(kRes, 4.0f);
-    // Five frames of a wall 3 m away saturate the free space before it (weight cap 4); then the
-    // wall moves to 1.5 m, into saturated bricks, and back to 3 m, where part of the space is
-    // still saturated and part is not.
-    const float walls[] = {3.0f, 3.0f, 3.0f, 3.0f, 3.0f, 3.0f, 1.5f, 1.5f, 3.0f, 3.0f};
+    // A wall 3 m away saturates the free space before it within four frames (weight cap 4) and
+    // keeps it so for eight more; then the wall moves to 1.5 m, into saturated bricks, and back
+    // to 3 m, where part of the space is still saturated and part is not.
+    const float walls[] = {3.0f, 3.0f, 3.0f, 3.0f, 3.0f, 3.0f, 3.0f, 3.0f, 3.0f, 3.0f, 3.0f, 3.0f, 1.5f, 1.5f, 3.0f, 3.0f};
     long long skipped = 0;
     for (size_t i = 0; i < std::size(walls); ++i) {
       SCOPED_TRACE("frame " + std::to_string(i) + ", wall at " + std::to_string(walls[i]) + " m");
@@ -113,7 +113,7 @@ TEST(IntegrateSaturation, SkippedBricksLeaveRefsVoxelsOnAWall) {
       ref::integrate(by_ref, d, K, pose, p);
       fast::integrate(by_fast, d, K, pose, p);
       skipped += by_fast.saturated.skipped_last_call;
-      if (i == 5) {
+      if (i == 11) {
         EXPECT_GT(by_fast.saturated.skipped_last_call, 100) << "the saturated free space is skipped";
       }
       if (kExact) {

@@ -11,6 +11,7 @@
 // voxels outside the visited x range of a (y, z) row provably fail ref's tests (pc.z >= 1e-4,
 // pixel inside the image, sdf > -mu): the range is a double-precision bound widened by the
 // worst-case float error of those positions.
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <string>
@@ -379,6 +380,7 @@ void integrate(Volume& vol, const Image<float>& depth, const Intrinsics& K, cons
   const bool skip_saturated = mu > 0 && std::isfinite(mu);
   const int nb = (n + (1 << kBrickShift) - 1) >> kBrickShift;
   uint8_t* saturated = nullptr;
+  uint16_t* witness = nullptr;
   static thread_local DepthTileMinima tiles;
   FreeSpaceTest free_test{};
   const FreeSpaceFixedPoints* fixed = nullptr;
@@ -386,13 +388,17 @@ void integrate(Volume& vol, const Image<float>& depth, const Intrinsics& K, cons
     fixed = &free_space_fixed_points(p.max_weight);
     SaturatedBricks& sat = vol.saturated;
     if (!sat.valid || sat.weight != p.max_weight || sat.bricks != nb ||
-        sat.flags.size() != static_cast<size_t>(nb) * nb * nb)
+        sat.flags.size() != static_cast<size_t>(nb) * nb * nb || sat.witness.size() != sat.flags.size())
       rescan_saturated(vol, *fixed);
     saturated = sat.flags.data();
-    tiles.build(depth);
+    witness = sat.witness.data();
+    // Only bricks flagged now can be skipped in this call (a flag set during it is for a slab
+    // already done): without any, the depth tiles are not needed.
+    const bool any_flagged = std::find(sat.flags.begin(), sat.flags.end(), 1) != sat.flags.end();
+    if (any_flagged) tiles.build(depth);
     free_test = FreeSpaceTest{{P0[0], P0[1], P0[2]}, {{E[0][0], E[0][1], E[0][2]}, {E[1][0], E[1][1], E[1][2]},
                               {E[2][0], E[2][1], E[2][2]}}, delta, fx, fy, cu, cv, depth.width, depth.height,
-                              static_cast<double>(mu), &tiles};
+                              static_cast<double>(mu), any_flagged ? &tiles : nullptr};
   } else {
     vol.saturated.valid = false;  // this call's changes are not tracked
   }
@@ -453,7 +459,7 @@ void integrate(Volume& vol, const Image<float>& depth, const Intrinsics& K, cons
         const int b_lo = hull.lo >> kBrickShift, b_hi = hull.empty() ? b_lo : ((hull.hi - 1) >> kBrickShift) + 1;
         for (int b = b_lo; b < b_hi; ++b) {
           s.touched[b] = 1;
-          if (!saturated_row[b]) continue;
+          if (!saturated_row[b] || !free_test.tiles) continue;
           const int x0 = b << kBrickShift;
           if (free_test.all_free(x0, std::min(n, x0 + (1 << kBrickShift)) - 1, y0, y0 + rows - 1, z,
                                  std::min(n, z + (1 << kBrickShift)) - 1)) {
@@ -504,10 +510,10 @@ void integrate(Volume& vol, const Image<float>& depth, const Intrinsics& K, cons
       }
       if (saturated_row && ((z & ((1 << kBrickShift) - 1)) == (1 << kBrickShift) - 1 || z == block_end - 1)) {
         // The slab is done: the bricks it may have changed are saturated again or not.
-        const Voxel* first = voxels + vol.index(0, by << kBrickShift, bz << kBrickShift);
-        for (int b = 0; b < nb; ++b)  // most fail at their first voxel, tested inline
-          if (s.touched[b] && !saturated_row[b] && fixed->voxel_saturated(first[b << kBrickShift]))
-            saturated_row[b] = brick_saturated(vol, b, by, bz, *fixed);
+        // Each test starts at the voxel that failed the last one (usually failing there again).
+        uint16_t* witness_row = witness + (static_cast<size_t>(bz) * nb + by) * nb;
+        for (int b = 0; b < nb; ++b)
+          if (s.touched[b] && !saturated_row[b]) saturated_row[b] = brick_saturated(vol, b, by, bz, *fixed, witness_row[b]);
       }
     }
   }

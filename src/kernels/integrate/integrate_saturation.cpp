@@ -31,16 +31,20 @@ const FreeSpaceFixedPoints& free_space_fixed_points(int max_weight) {
   return table;
 }
 
-bool brick_saturated(const Volume& vol, int bx, int by, int bz, const FreeSpaceFixedPoints& fixed) {
-  const int n = vol.resolution;
-  const int x0 = bx * kSaturatedBrick, x1 = std::min(n, x0 + kSaturatedBrick), y1 = std::min(n, (by + 1) * kSaturatedBrick),
-            z1 = std::min(n, (bz + 1) * kSaturatedBrick);
-  for (int z = bz * kSaturatedBrick; z < z1; ++z)
-    for (int y = by * kSaturatedBrick; y < y1; ++y) {
-      const Voxel* row = vol.voxels.data() + vol.index(0, y, z);
-      for (int x = x0; x < x1; ++x)
-        if (!fixed.voxel_saturated(row[x])) return false;
+bool brick_saturated(const Volume& vol, int bx, int by, int bz, const FreeSpaceFixedPoints& fixed,
+                     uint16_t& witness) {
+  const int n = vol.resolution, x0 = bx * kSaturatedBrick, y0 = by * kSaturatedBrick, z0 = bz * kSaturatedBrick;
+  constexpr int kVoxels = kSaturatedBrick * kSaturatedBrick * kSaturatedBrick;
+  for (int step = 0; step < kVoxels; ++step) {
+    const int k = (witness + step) % kVoxels;
+    const int x = x0 + k % kSaturatedBrick, y = y0 + k / kSaturatedBrick % kSaturatedBrick,
+              z = z0 + k / (kSaturatedBrick * kSaturatedBrick);
+    if (x >= n || y >= n || z >= n) continue;  // a brick cut by the volume's edge
+    if (!fixed.voxel_saturated(vol.voxels[vol.index(x, y, z)])) {
+      witness = static_cast<uint16_t>(k);
+      return false;
     }
+  }
   return true;
 }
 
@@ -49,13 +53,18 @@ void rescan_saturated(Volume& vol, const FreeSpaceFixedPoints& fixed) {
   const int nb = (vol.resolution + kSaturatedBrick - 1) >> kSaturatedBrickShift;
   sat.bricks = nb;
   sat.flags.assign(static_cast<size_t>(nb) * nb * nb, 0);
+  sat.witness.assign(sat.flags.size(), 0);
   uint8_t* flags = sat.flags.data();
+  uint16_t* witness = sat.witness.data();
   // Most bricks fail at their first voxel: the scan costs about one cache line per brick.
 #pragma omp parallel for collapse(2) schedule(dynamic, 4)
   for (int bz = 0; bz < nb; ++bz)
     for (int by = 0; by < nb; ++by)
       for (int bx = 0; bx < nb; ++bx)
-        flags[(static_cast<size_t>(bz) * nb + by) * nb + bx] = brick_saturated(vol, bx, by, bz, fixed);
+      {
+        const size_t b = (static_cast<size_t>(bz) * nb + by) * nb + bx;
+        flags[b] = brick_saturated(vol, bx, by, bz, fixed, witness[b]);
+      }
   sat.weight = fixed.max_weight();
   sat.valid = true;
 }

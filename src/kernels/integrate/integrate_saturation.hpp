@@ -36,8 +36,11 @@ class FreeSpaceFixedPoints {
 /// The calling thread's table for max_weight (rebuilt only when max_weight changes).
 const FreeSpaceFixedPoints& free_space_fixed_points(int max_weight);
 
-/// Whether every voxel of brick (bx, by, bz) is saturated.
-bool brick_saturated(const Volume& vol, int bx, int by, int bz, const FreeSpaceFixedPoints& fixed);
+/// Whether every voxel of brick (bx, by, bz) is saturated, testing from voxel `witness` (0-511,
+/// x fastest) on and round: a brick that failed there before usually fails there again, so a
+/// test costs one voxel until the brick is nearly saturated. Leaves witness at the voxel that failed.
+bool brick_saturated(const Volume& vol, int bx, int by, int bz, const FreeSpaceFixedPoints& fixed,
+                     uint16_t& witness);
 
 /// Recomputes every brick's flag from the voxels and marks vol.saturated valid for fixed's weight.
 void rescan_saturated(Volume& vol, const FreeSpaceFixedPoints& fixed);
