@@ -175,7 +175,8 @@ TEST(IntegrateSaturation, MatchesRefOnRandomScenesThatChange) {
   // A differential test over many frames: a scene of random rectangles (depths 0.2-3 m, holes)
   // that keeps still long enough to saturate (cap 3), then changes one rectangle per frame, seen
   // from slightly moving poses; one thread (blocks in order, so scratch state left by one block
-  // meets the next) and two. 64^3 voxels over 2 m: ref is quick.
+  // meets the next) and two; 64^3 voxels over 2 m (ref is quick), and 60^3, whose last bricks
+  // the volume's edge cuts.
   std::mt19937 rng(20261225);
   std::uniform_real_distribution<float> depth_m(0.2f, 3.0f), unit(0.0f, 1.0f);
   struct Rect {
@@ -195,11 +196,15 @@ TEST(IntegrateSaturation, MatchesRefOnRandomScenesThatChange) {
   IntegrateParams p;
   p.max_weight = 3;
   const Intrinsics K = k320();
-  for (const int threads : {1, 2}) {
-    SCOPED_TRACE(std::to_string(threads) + " thread(s)");
+  const struct {
+    int threads, resolution;
+  } runs[] = {{1, 64}, {2, 64}, {2, 60}};
+  for (const auto& run : runs) {
+    SCOPED_TRACE(std::to_string(run.threads) + " thread(s), " + std::to_string(run.resolution) + "^3");
     const int before = omp_get_max_threads();
-    omp_set_num_threads(threads);
-    Volume by_ref(64, 2.0f), by_fast(64, 2.0f);
+    omp_set_num_threads(run.threads);
+    const float size_m = 2.0f * run.resolution / 64;
+    Volume by_ref(run.resolution, size_m), by_fast(run.resolution, size_m);
     long long skipped = 0;
     for (int frame = 0; frame < 60; ++frame) {
       if (frame >= 6 && frame % 2 == 0) scene[static_cast<size_t>(frame / 2) % scene.size()] = random_rect();
