@@ -459,10 +459,10 @@ void integrate(Volume& vol, const Image<float>& depth, const Intrinsics& K, cons
         const int b_lo = hull.lo >> kBrickShift, b_hi = hull.empty() ? b_lo : ((hull.hi - 1) >> kBrickShift) + 1;
         for (int b = b_lo; b < b_hi; ++b) {
           s.touched[b] = 1;
-          if (!saturated_row[b] || !free_test.tiles) continue;
+          if (!saturated_row[b]) continue;
           const int x0 = b << kBrickShift;
-          if (free_test.all_free(x0, std::min(n, x0 + (1 << kBrickShift)) - 1, y0, y0 + rows - 1, z,
-                                 std::min(n, z + (1 << kBrickShift)) - 1)) {
+          if (free_test.tiles && free_test.all_free(x0, std::min(n, x0 + (1 << kBrickShift)) - 1, y0, y0 + rows - 1,
+                                                    z, std::min(n, z + (1 << kBrickShift)) - 1)) {
             s.skip[b] = 1;
             s.touched[b] = 0;
             slab_skips = true;
