@@ -117,6 +117,7 @@ struct FpgaOptions {
   bool verify = false;
   std::string json, gantt, markdown;
   std::vector<std::string> part_parameters;  ///< "NAME=VALUE": what-if changes to the part
+  bool ps_program_order = false;             ///< what if the PS issued calls in one blocking program order
   bool select = false;     ///< the offload choice (eq. 5.1 and the model's optimum)
   bool resources = false;  ///< print the resource estimates per kernel and architecture, beside the thesis
   int volume_resolution = 0, tracking_rate = 0, integration_rate = 0;  ///< --arch full / --select: 0 = run's defaults

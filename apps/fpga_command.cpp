@@ -36,6 +36,9 @@ void add_fpga_command(CLI::App& app, FpgaOptions& o) {
       ->capture_default_str();
   app.add_option("--part-param", o.part_parameters,
                  "What if: NAME=VALUE changes one part parameter (e.g. ddr.mixed=0.65, dma_outstanding=2); repeatable");
+  app.add_flag("--ps-program-order", o.ps_program_order,
+               "What if: the PS issues pipelined frames' calls in one program order, blocking on each until ready "
+               "(default: frames released on the plan, any ready call starts)");
   app.add_option("--clock-mhz", o.clock_mhz, "Fabric clock (default: the part's: 100 zynq7020, 300 zu9eg)");
   app.add_option("--bilateral", o.bilateral, "Bilateral window, 3x3 (when all five share a chip) or 5x5 (--arch full / --select: default the run's)")
       ->capture_default_str();
@@ -144,6 +147,7 @@ int fpga_command(const FpgaOptions& o, const CLI::App& sub) {
   mo.bilateral_radius = bilateral_radius_of(o.bilateral);
   mo.frames = o.frames;
   mo.ratio = o.ratio;
+  mo.ps_program_order = o.ps_program_order;
   for (const std::string& kv : o.part_parameters) {
     const size_t eq = kv.find('=');
     if (eq == std::string::npos) throw UsageError("--part-param wants NAME=VALUE (got '" + kv + "')");

@@ -38,7 +38,8 @@ std::string fpga_text_report(const fpga::ModelOptions& o, const fpga::ModelResul
   s << "== " << r.arch << (o.arch == Arch::hybrid ? " (" + std::to_string(o.hybrid_ports) + " ports)" : "") << " on "
     << part.name << " (" << part.device << ") at " << r.clock_mhz << " MHz; " << o.sensor_width << "x"
     << o.sensor_height << " sensor, ratio " << o.ratio << ", " << o.levels << " levels, bilateral "
-    << (o.bilateral_radius == 1 ? "3x3" : "5x5") << ", " << r.frames << " frames simulated\n";
+    << (o.bilateral_radius == 1 ? "3x3" : "5x5") << ", " << r.frames << " frames simulated"
+    << (o.ps_program_order ? "; what if: the PS issues in one blocking program order" : "") << "\n";
   s << fmt("  initiation interval  %8.3f ms", r.initiation_interval_ms)
     << (t54 ? fmt("   thesis %5.2f ms", t54->ii_ms) + "  " + diff(r.initiation_interval_ms, t54->ii_ms) : "") << "\n";
   s << fmt("  iteration latency    %8.3f ms", r.iteration_latency_ms)

@@ -66,6 +66,25 @@ TEST(SocModel, CoexistenceLatencyWithinTenPercentAndDramLimitsItsInterval) {
   EXPECT_EQ(r.bottleneck.rfind("DDR", 0), 0u) << r.bottleneck;
 }
 
+TEST(SocModel, APsInOneBlockingProgramOrderDoesNotExplainTheCoexistenceInterval) {
+  // docs/fpga.md's candidate "PS scheduling in the thesis's bare-metal software": the PS issues
+  // every call in the contention-free pipelined order and waits on each. Frames then start as soon
+  // as the order allows, which lengthens the latency toward the measured 6.02 ms, but the interval
+  // is still what the DRAM and the busiest accelerator allow, short of the measured 2.53 ms.
+  const ModelResult free_issue = run(Arch::coexistence);
+  ModelOptions o;
+  o.ps_program_order = true;
+  const ModelResult in_order = simulate(o);
+  const thesis::ArchFigure* t = thesis::table54(Arch::coexistence);
+  EXPECT_GT(in_order.iteration_latency_ms, free_issue.iteration_latency_ms * 1.02);
+  EXPECT_LT(std::abs(relative_error(in_order.iteration_latency_ms, t->latency_ms)), 0.10) << in_order.iteration_latency_ms;
+  EXPECT_NEAR(in_order.initiation_interval_ms, free_issue.initiation_interval_ms, 0.02 * free_issue.initiation_interval_ms);
+  EXPECT_LT(in_order.initiation_interval_ms, 0.9 * t->ii_ms);
+  // Unpipelined architectures have one order already: the option changes nothing there.
+  o.arch = Arch::block;
+  EXPECT_NEAR(simulate(o).initiation_interval_ms, run(Arch::block).initiation_interval_ms, 1e-9);
+}
+
 TEST(SocModel, ChainedBottlenecksAreThePortsTheThesisNamed) {
   // HLS-level: one DMA moves the 256-bit element in four 64-bit beats (thesis 5.4.3).
   EXPECT_NE(run(Arch::hls).bottleneck.find("port 0 write (L0)"), std::string::npos);

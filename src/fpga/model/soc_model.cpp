@@ -15,6 +15,7 @@
 #include <map>
 #include <memory>
 #include <stdexcept>
+#include <tuple>
 
 #include "fpga/model/arch_plans.hpp"
 #include "fpga/model/part.hpp"
@@ -59,8 +60,15 @@ class Run {
     for (int g = 0; g < std::min(ahead_, frames_); ++g) release_ns_[g] = g * period_ns;
   }
 
+  /// The PS issues the calls strictly in `order` (frame, call), waiting on each until it is ready;
+  /// every frame is released at once, so only the order and the dependences pace it.
+  void set_issue_order(std::vector<std::pair<int, int>> order) {
+    order_ = std::move(order);
+    std::fill(release_ns_.begin(), release_ns_.end(), 0.0);
+  }
+
   void simulate() {
-    sc_core::sc_spawn([this] { ps_program(); });
+    sc_core::sc_spawn([this] { order_.empty() ? ps_program() : ps_in_order(); });
     soc_.run();
     for (size_t k = 0; k < calls_.size(); ++k)
       if (!calls_[k].done)  // every block waits on another: a wiring bug, never a result
@@ -119,6 +127,13 @@ class Run {
             --remaining;
           }
       if (!started || remaining > 0) sc_core::wait(changed_);
+    }
+  }
+
+  void ps_in_order() {
+    for (const auto& [f, i] : order_) {
+      while (!ready(f, i)) sc_core::wait(changed_);
+      start(f, i);
     }
   }
 
@@ -213,6 +228,7 @@ class Run {
   std::vector<CallRun> calls_;
   std::vector<double> release_ns_;
   std::string bottleneck_unit_;
+  std::vector<std::pair<int, int>> order_;
   int ahead_ = 1;
   double lead_ns_ = 0;
   sc_core::sc_event changed_;
@@ -266,6 +282,29 @@ PlannedFrame plan_frame(const ArchPlan& plan, const std::vector<double>& d) {
     }
   if (!plan.frame_pipelined) pf.ii_ns = pf.latency_ns;
   return pf;
+}
+
+/// The contention-free pipelined schedule of `frames` frames (release f * ii, each unit's calls in
+/// frame-major issue order), its calls sorted by start time: figure 5.6b's order.
+std::vector<std::pair<int, int>> pipelined_order(const ArchPlan& plan, const std::vector<double>& d, double ii,
+                                                 int frames) {
+  std::map<std::string, double> unit_free;
+  std::vector<std::tuple<double, int, int>> starts;
+  const int n = static_cast<int>(plan.calls.size());
+  std::vector<double> end(static_cast<size_t>(frames) * n);
+  for (int f = 0; f < frames; ++f)
+    for (int i = 0; i < n; ++i) {
+      const CallPlan& c = plan.calls[i];
+      double s = std::max(f * ii, unit_free[c.unit]);
+      for (int dep : c.deps) s = std::max(s, end[f * n + dep]);
+      end[f * n + i] = s + d[i];
+      unit_free[c.unit] = s + d[i];
+      starts.emplace_back(s, f, i);
+    }
+  std::sort(starts.begin(), starts.end());
+  std::vector<std::pair<int, int>> order;
+  for (const auto& [s, f, i] : starts) order.emplace_back(f, i);
+  return order;
 }
 
 }  // namespace
@@ -361,6 +400,7 @@ ModelResult simulate(const ModelOptions& o) {
 
   Run run(plan, part, clock, o.frames);
   if (plan.frame_pipelined) run.set_pipelining(pf.busiest_unit, pf.ii_ns, pf.busiest_first_start_ns);
+  if (plan.frame_pipelined && o.ps_program_order) run.set_issue_order(pipelined_order(plan, iso, pf.ii_ns, o.frames));
   run.simulate();
 
   // Steady state: frames 1 .. F-2. Frame 0 meets an empty SoC, and the last frame finishes with

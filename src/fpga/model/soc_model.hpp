@@ -22,6 +22,10 @@ struct ModelOptions {
   int ratio = 2;              ///< mm2m_sample's ratio (1, 2, 4, 8)
   int levels = 3;             ///< pyramid levels
   int hybrid_ports = 2;       ///< hybrid: DMAs / ports the 256-bit element is split over (2 or 4)
+  /// How the PS issues pipelined frames' calls. false: a frame is released on the plan and any
+  /// call that is ready starts. true (a what-if): one program order, the contention-free
+  /// pipelined schedule's, each call blocking the PS until it is ready (a bare-metal polling loop).
+  bool ps_program_order = false;
   /// Part parameters changed for a what-if (with_parameter in part.hpp), applied in order.
   std::vector<std::pair<std::string, double>> part_parameters;
 };
