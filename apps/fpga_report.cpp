@@ -94,6 +94,7 @@ nlohmann::json fpga_json(const fpga::ModelOptions& o, const fpga::ModelResult& r
   j["levels"] = o.levels;
   j["bilateral"] = o.bilateral_radius == 1 ? "3x3" : "5x5";
   j["frames"] = r.frames;
+  if (o.ps_program_order) j["ps_program_order"] = true;  // a what-if, not the default PS
   j["initiation_interval_ms"] = r.initiation_interval_ms;
   j["iteration_latency_ms"] = r.iteration_latency_ms;
   j["fps"] = r.fps;

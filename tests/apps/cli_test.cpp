@@ -297,6 +297,17 @@ TEST_F(Cli, FpgaReportsTheModelBesideTheThesis) {
   EXPECT_GT(fs::file_size(path("g.png")), 1000u);
 }
 
+TEST_F(Cli, FpgaWhatIfsSayWhatTheyChanged) {
+  const Result r = hlsfusion("fpga --arch coexistence --frames 4 --ps-program-order --json " + path("w.json"));
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("what if: the PS issues in one blocking program order"), std::string::npos) << r.output;
+  std::ifstream in(path("w.json"));
+  EXPECT_EQ(nlohmann::json::parse(in).value("ps_program_order", false), true);
+  const Result bad = hlsfusion("fpga --part-param ddr.mixed");
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_NE(bad.output.find("NAME=VALUE"), std::string::npos) << bad.output;
+}
+
 TEST_F(Cli, FpgaVerifiesTheArchitecturesOnRealFrames) {
   const Result r = hlsfusion("fpga --arch all --frames 3 --verify --synthetic --verify-frames 1 --trajectory " +
                              trajectory() + " --json " + path("v.json"));
