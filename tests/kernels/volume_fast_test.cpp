@@ -9,6 +9,7 @@
 // contraction placed differently in the two loops may move a last bit, and they allow a few
 // such voxels / pixels.
 #include <gtest/gtest.h>
+#include <omp.h>
 
 #include <cmath>
 #include <cstdlib>
@@ -169,6 +170,30 @@ TEST(VolumeFast, RaycastMatchesRefFromTrackedAndFreshPoses) {
     Pose pose;
   } views[] = {{"last frame's pose", seq.pose.back()}, {"first frame's pose", seq.pose.front()}, {"fresh pose", fresh}};
   for (const auto& v : views) expect_maps_match(cast(vol, v.pose, Schedule::fast), cast(vol, v.pose, Schedule::ref), v.name);
+}
+
+TEST(VolumeFast, RaycastSameOnAnyThreadCount) {
+  // The tile bounds are built by slices of bricks in parallel and merged by min; the rays by rows.
+  const Volume& vol = ref_volume();
+  const Pose& pose = sequence().pose.back();
+  const Maps ref = cast(vol, pose, Schedule::ref);
+  const int before = omp_get_max_threads();
+  Maps first;
+  for (int threads : {1, 2, 3}) {
+    omp_set_num_threads(threads);
+    const Maps m = cast(vol, pose, Schedule::fast);
+    omp_set_num_threads(before);
+    if (threads == 1) {
+      expect_maps_match(m, ref, "one thread");
+      first = m;
+      continue;
+    }
+    EXPECT_EQ(m.hits, first.hits) << threads << " threads";
+    EXPECT_EQ(std::memcmp(m.vertex.data.data(), first.vertex.data.data(), m.vertex.data.size() * sizeof(Vec3f)), 0)
+        << threads << " threads";
+    EXPECT_EQ(std::memcmp(m.normal.data.data(), first.normal.data.data(), m.normal.data.size() * sizeof(Vec3f)), 0)
+        << threads << " threads";
+  }
 }
 
 TEST(VolumeFast, StaleCacheIsRebuiltAfterRefIntegrate) {

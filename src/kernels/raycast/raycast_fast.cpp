@@ -243,27 +243,39 @@ class TileBounds {
     const int ns = occ.sub_bricks;
     auto lo_edge = [&](int s) { return s == 0 ? -0.01 * v : (kSub * s + 0.49) * v; };
     auto hi_edge = [&](int s) { return s >= ns - 1 ? (n + 0.01) * v : (kSub * s + kSub + 0.51) * v; };
-    for (int bz = 0; bz < nb; ++bz) {
-      for (int by = 0; by < nb; ++by) {
-        const size_t row = (static_cast<size_t>(bz) * nb + by) * nb;
-        for (int bx = 0; bx < nb; ++bx) {
-          if (occ.distance[row + bx] != 0) continue;
-          for (unsigned bits = occ.sub_cells[row + bx]; bits; bits &= bits - 1) {
-            const int k = __builtin_ctz(bits);
-            const int sx = 2 * bx + (k & 1), sy = 2 * by + (k >> 1 & 1), sz = 2 * bz + (k >> 2 & 1);
-            rasterize(Eigen::Vector3d(lo_edge(sx), lo_edge(sy), lo_edge(sz)),
-                      Eigen::Vector3d(hi_edge(sx), hi_edge(sy), hi_edge(sz)), R, A, t, K, width, height, near_m);
+    // Slices of bricks in parallel, each thread into its own bounds, merged by min: the same
+    // bounds in any order and on any number of threads.
+    const size_t tiles = bound_.size();
+#pragma omp parallel
+    {
+      static thread_local std::vector<double> own;
+      own.assign(tiles, kInf);
+#pragma omp for schedule(dynamic, 1) nowait
+      for (int bz = 0; bz < nb; ++bz) {
+        for (int by = 0; by < nb; ++by) {
+          const size_t row = (static_cast<size_t>(bz) * nb + by) * nb;
+          for (int bx = 0; bx < nb; ++bx) {
+            if (occ.distance[row + bx] != 0) continue;
+            for (unsigned bits = occ.sub_cells[row + bx]; bits; bits &= bits - 1) {
+              const int k = __builtin_ctz(bits);
+              const int sx = 2 * bx + (k & 1), sy = 2 * by + (k >> 1 & 1), sz = 2 * bz + (k >> 2 & 1);
+              rasterize(Eigen::Vector3d(lo_edge(sx), lo_edge(sy), lo_edge(sz)),
+                        Eigen::Vector3d(hi_edge(sx), hi_edge(sy), hi_edge(sz)), R, A, t, K, width, height, near_m,
+                        own.data());
+            }
           }
         }
       }
+#pragma omp critical(hf_raycast_tile_bounds)
+      for (size_t i = 0; i < tiles; ++i) bound_[i] = std::min(bound_[i], own[i]);
     }
   }
 
-  /// Lowers the bounds of the tiles the box [lo, hi] (volume metres) may cover to its nearest
-  /// camera depth; R, A = |R|, t: the world-to-camera transform.
+  /// Lowers the bounds (`bound`, one per tile) of the tiles the box [lo, hi] (volume metres) may
+  /// cover to its nearest camera depth; R, A = |R|, t: the world-to-camera transform.
   void rasterize(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi, const Eigen::Matrix3d& R,
                  const Eigen::Matrix3d& A, const Eigen::Vector3d& t, const Intrinsics& K, int width, int height,
-                 float near_m) {
+                 float near_m, double* bound) const {
     const Eigen::Vector3d c = R * (0.5 * (lo + hi)) + t, h = A * (0.5 * (hi - lo));
     const double z0 = c.z() - h.z(), z1 = c.z() + h.z();
     if (z1 < 0.5 * near_m) return;  // wholly nearer than any sample (t >= near)
@@ -285,7 +297,7 @@ class TileBounds {
     const double b = z0 - 1e-4 - 1e-5 * std::fabs(z0);
     for (int ty = v0; ty <= v1; ++ty)
       for (int tx = u0; tx <= u1; ++tx) {
-        double& dst = bound_[static_cast<size_t>(ty) * tw_ + tx];
+        double& dst = bound[static_cast<size_t>(ty) * tw_ + tx];
         dst = std::min(dst, b);
       }
   }
