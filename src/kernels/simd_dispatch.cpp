@@ -27,6 +27,15 @@ bool cpu_has_avx2() {
 #endif
 }
 
+bool cpu_has_fma() {
+#if HF_HAVE_AVX2_PATHS
+  static const bool has = __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
+  return has;
+#else
+  return false;
+#endif
+}
+
 bool use_avx2() { return allowed() && cpu_has_avx2(); }
 
 void set_avx2_allowed(bool a) { allowed() = a; }

@@ -4,13 +4,18 @@
 // when the CPU has it. Every such path computes exactly what its SSE / scalar twin computes, lane
 // for lane, with the same IEEE operations in the same order (no FMA: the target adds AVX2 only,
 // and -ffp-contract=off forbids contraction), so one binary gives identical results on v2 and v3
-// machines; the tests run both paths and compare them bit for bit.
+// machines; the tests run both paths and compare them bit for bit. One exception, marked
+// HF_TARGET_AVX2_FMA: exp_neg_exact_fma contracts its double-precision exp into FMAs, yet returns
+// what the others return, the C library's float, because its result never depends on that
+// double's last bits (exp_neg_exact.hpp says why).
 #if defined(__x86_64__) && defined(__GNUC__) && !defined(HF_NO_AVX2_PATHS)
 #define HF_HAVE_AVX2_PATHS 1
 #define HF_TARGET_AVX2 __attribute__((target("avx2")))
+#define HF_TARGET_AVX2_FMA __attribute__((target("avx2,fma")))
 #else
 #define HF_HAVE_AVX2_PATHS 0
 #define HF_TARGET_AVX2
+#define HF_TARGET_AVX2_FMA
 #endif
 
 namespace hf::fast {
@@ -23,5 +28,7 @@ bool use_avx2();
 void set_avx2_allowed(bool allowed);
 /// Whether this CPU can run the AVX2 paths at all.
 bool cpu_has_avx2();
+/// Whether this CPU has FMA3 besides AVX2 (every AVX2 CPU from Intel and AMD so far does).
+bool cpu_has_fma();
 
 }  // namespace hf::fast

@@ -86,20 +86,23 @@ bool bitwise_equal(const Image<T>& a, const Image<T>& b) {
 // ---------------------------------------------------------------------------------------------
 // exp_neg_exact: the fast bilateral_filter's range weight, std::exp's floats bit for bit
 
-/// Compares both paths (the AVX2 one where the CPU has it) with std::exp(-u) for the given
-/// arguments; returns the number of mismatches and names the first few.
+/// Compares every path (AVX2 and AVX2 + FMA where the CPU has them) with std::exp(-u) for the
+/// given arguments; returns the number of mismatches and names the first few.
 size_t exp_mismatches(const std::vector<float>& u) {
-  std::vector<float> sse(u.size()), avx2(u.size());
-  fast::exp_neg_exact(u.data(), sse.data(), static_cast<int>(u.size()));
-  const bool has_avx2 = fast::cpu_has_avx2();
-  if (has_avx2) fast::exp_neg_exact_avx2(u.data(), avx2.data(), static_cast<int>(u.size()));
+  const int n = static_cast<int>(u.size());
+  std::vector<float> sse(u.size()), avx2(u.size()), fma(u.size());
+  fast::exp_neg_exact(u.data(), sse.data(), n);
+  const bool has_avx2 = fast::cpu_has_avx2(), has_fma = fast::cpu_has_fma();
+  if (has_avx2) fast::exp_neg_exact_avx2(u.data(), avx2.data(), n);
+  if (has_fma) fast::exp_neg_exact_fma(u.data(), fma.data(), n);
   size_t bad = 0;
   for (size_t k = 0; k < u.size(); ++k) {
     const float want = std::exp(-u[k]);
-    const bool ok = std::memcmp(&want, &sse[k], 4) == 0 && (!has_avx2 || std::memcmp(&want, &avx2[k], 4) == 0);
+    const bool ok = std::memcmp(&want, &sse[k], 4) == 0 && (!has_avx2 || std::memcmp(&want, &avx2[k], 4) == 0) &&
+                    (!has_fma || std::memcmp(&want, &fma[k], 4) == 0);
     if (!ok && bad++ < 5)
-      ADD_FAILURE() << "u " << std::hexfloat << u[k] << ": std::exp " << want << ", sse " << sse[k]
-                    << (has_avx2 ? ", avx2 " : "") << (has_avx2 ? avx2[k] : 0.0f);
+      ADD_FAILURE() << "u " << std::hexfloat << u[k] << ": std::exp " << want << ", sse " << sse[k] << ", avx2 "
+                    << (has_avx2 ? avx2[k] : 0.0f) << ", fma " << (has_fma ? fma[k] : 0.0f);
   }
   return bad;
 }
@@ -108,7 +111,7 @@ TEST(ExpNegExact, EqualsStdExpOverTheFloatsFromZeroTo105) {
   // Every float u in [0, 105.5] by its bit pattern with a stride (every float with
   // HF_EXP_EXHAUSTIVE=1: 1.12e9 arguments, about a minute), so every binade and the subnormal
   // results past u = 87.3 are covered. Checked exhaustively on 2026-12-17 (glibc 2.36, x86-64,
-  // both paths): no mismatch.
+  // SSE and AVX2) and on 2026-12-25 (the same and AVX2 + FMA, 36 s on one core): no mismatch.
   const char* all = std::getenv("HF_EXP_EXHAUSTIVE");
   const uint32_t stride = all && std::string(all) == "1" ? 1u : 97u;
   const float top = 105.5f;
@@ -139,6 +142,12 @@ TEST(ExpNegExact, SpecialArgumentsAndEveryLengthAndTail) {
   std::vector<float> out(1);
   fast::exp_neg_exact(&nan, out.data(), 1);
   EXPECT_TRUE(std::isnan(out[0]));  // as std::exp(NaN)
+  std::vector<float> nans(9, nan);  // one full vector and a tail, on the vector paths
+  out.assign(9, 0.0f);
+  if (fast::cpu_has_fma()) {
+    fast::exp_neg_exact_fma(nans.data(), out.data(), 9);
+    for (float o : out) EXPECT_TRUE(std::isnan(o));
+  }
   // Lengths around the vector widths and the 256-argument chunks, values near many midpoints.
   for (int n : {1, 2, 3, 4, 5, 7, 8, 9, 15, 16, 17, 255, 256, 257, 513}) {
     std::vector<float> u(n);

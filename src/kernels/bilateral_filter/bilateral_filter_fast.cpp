@@ -102,7 +102,8 @@ HF_TARGET_AVX2 void arguments_avx2(float* __restrict u, const float* __restrict 
 }
 
 Loops loops() {
-  if (use_avx2()) return {add_terms_avx2, arguments_avx2<false>, arguments_avx2<true>, exp_neg_exact_avx2};
+  if (use_avx2())
+    return {add_terms_avx2, arguments_avx2<false>, arguments_avx2<true>, cpu_has_fma() ? exp_neg_exact_fma : exp_neg_exact_avx2};
   return {add_terms_sse, arguments_sse<false>, arguments_sse<true>, exp_neg_exact};
 }
 

@@ -1,0 +1,57 @@
+// exp_neg_exact_fma: exp_neg_exact's AVX2 loop with the double exp's multiply-adds fused (FMA3).
+// The results are the others' (exp_neg_exact.hpp): a double within 2^-37 of exp rounds the
+// same way whatever its last bits, and fusing only drops roundings. This file alone is compiled
+// for FMA (the pragma below); the project forbids contraction everywhere else.
+#include "kernels/bilateral_filter/exp_neg_exact.hpp"
+
+#include "kernels/bilateral_filter/exp_neg_detail.hpp"
+
+#if HF_EXP_NEG_VECTOR
+#pragma GCC push_options
+#pragma GCC target("avx2,fma")
+#include "kernels/bilateral_filter/exp_neg_avx2_chunks.hpp"
+
+namespace hf::fast {
+namespace exp_neg_detail {
+namespace {
+
+/// exp_double with every multiply-add fused (FMA3): the same reduction, polynomial and scaling,
+/// each a * b + c rounded once instead of twice, so within the same bound of exp(x).
+__attribute__((always_inline)) inline __m256d exp_double_fma(const __m256d& x) {
+  const __m256d shift = _mm256_set1_pd(kRoundShift);
+  const __m256d shifted = _mm256_fmadd_pd(x, _mm256_set1_pd(kLog2e), shift);
+  const __m256d k = _mm256_sub_pd(shifted, shift);
+  const __m256d r = _mm256_fnmadd_pd(k, _mm256_set1_pd(kLn2Lo), _mm256_fnmadd_pd(k, _mm256_set1_pd(kLn2Hi), x));
+  const __m256d r2 = _mm256_mul_pd(r, r), r4 = _mm256_mul_pd(r2, r2);
+#define HF_EXP_LINE(a, b) _mm256_fmadd_pd(r, _mm256_set1_pd(a), _mm256_set1_pd(b))  // r a + b
+  const __m256d p01 = _mm256_add_pd(r, _mm256_set1_pd(1.0)), p23 = HF_EXP_LINE(1.0 / 6.0, 0.5);
+  const __m256d p45 = HF_EXP_LINE(1.0 / 120.0, 1.0 / 24.0), p67 = HF_EXP_LINE(1.0 / 5040.0, 1.0 / 720.0);
+  const __m256d p89 = HF_EXP_LINE(1.0 / 362880.0, 1.0 / 40320.0);
+#undef HF_EXP_LINE
+  const __m256d p0_3 = _mm256_fmadd_pd(p23, r2, p01), p4_7 = _mm256_fmadd_pd(p67, r2, p45);
+  const __m256d p = _mm256_fmadd_pd(_mm256_fmadd_pd(p89, r4, p4_7), r4, p0_3);
+  const __m256i bits = _mm256_slli_epi64(_mm256_add_epi64(_mm256_castpd_si256(shifted), _mm256_set1_epi64x(1023)), 52);
+  return _mm256_mul_pd(p, _mm256_castsi256_pd(bits));
+}
+
+struct FusedExp {
+  __attribute__((always_inline)) __m256d operator()(const __m256d& x) const { return exp_double_fma(x); }
+};
+
+}  // namespace
+}  // namespace exp_neg_detail
+
+void exp_neg_exact_fma(const float* u, float* out, int n) {
+  exp_neg_detail::exp_neg_chunks(u, out, n, exp_neg_detail::FusedExp{});
+}
+
+}  // namespace hf::fast
+#pragma GCC pop_options
+
+#else
+
+namespace hf::fast {
+void exp_neg_exact_fma(const float* u, float* out, int n) { exp_neg_exact(u, out, n); }
+}  // namespace hf::fast
+
+#endif
