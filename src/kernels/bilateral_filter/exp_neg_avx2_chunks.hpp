@@ -1,8 +1,12 @@
 #pragma once
 // exp_neg_exact's AVX2 loop, eight arguments per step, around a four-double exp given by the
-// caller. Included after `#pragma GCC target(...)` by each file that instantiates it, so that the
-// loop is compiled for that file's target (AVX2, or AVX2 with FMA) and inlines its exp.
+// caller. Each file that instantiates it defines HF_EXP_NEG_CHUNKS_TARGET first (HF_TARGET_AVX2,
+// or HF_TARGET_AVX2_FMA), so that the loop is compiled for that file's target and inlines its exp.
 #include "kernels/bilateral_filter/exp_neg_detail.hpp"
+
+#ifndef HF_EXP_NEG_CHUNKS_TARGET
+#error "define HF_EXP_NEG_CHUNKS_TARGET before including exp_neg_avx2_chunks.hpp"
+#endif
 
 #if HF_EXP_NEG_VECTOR
 namespace hf::fast::exp_neg_detail {
@@ -10,7 +14,7 @@ namespace {
 
 /// out[k] = std::exp(-u[k]) for k < n (exp_neg_exact.hpp), exp4(x) the double exp of four lanes.
 template <class Exp>
-__attribute__((always_inline)) inline void exp_neg_chunks(const float* u, float* out, int n, Exp exp4) {
+HF_EXP_NEG_CHUNKS_TARGET __attribute__((always_inline)) inline void exp_neg_chunks(const float* u, float* out, int n, Exp exp4) {
   const __m256d min_x = _mm256_set1_pd(-kMaxU);
   for (int c = 0; c < n; c += kChunk) {
     const int m = n - c < kChunk ? n - c : kChunk;

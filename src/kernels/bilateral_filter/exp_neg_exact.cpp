@@ -9,6 +9,7 @@
 #include <cstdint>
 
 #include "kernels/bilateral_filter/exp_neg_detail.hpp"
+#include "kernels/simd_dispatch.hpp"
 
 #if HF_EXP_NEG_VECTOR
 
@@ -45,15 +46,14 @@ void exp_neg_exact(const float* u, float* out, int n) {
 }  // namespace hf::fast
 
 // The AVX2 loop, compiled for AVX2 (no FMA: exp_neg_exact_fma.cpp is the fused twin).
-#pragma GCC push_options
-#pragma GCC target("avx2")
+#define HF_EXP_NEG_CHUNKS_TARGET HF_TARGET_AVX2
 #include "kernels/bilateral_filter/exp_neg_avx2_chunks.hpp"
 
 namespace hf::fast {
 namespace exp_neg_detail {
 namespace {
 struct PlainExp {
-  __attribute__((always_inline)) __m256d operator()(const __m256d& x) const {
+  HF_TARGET_AVX2 __attribute__((always_inline)) __m256d operator()(const __m256d& x) const {
     __m256d y;
     exp_double(x, y);
     return y;
@@ -62,12 +62,11 @@ struct PlainExp {
 }  // namespace
 }  // namespace exp_neg_detail
 
-void exp_neg_exact_avx2(const float* u, float* out, int n) {
+HF_TARGET_AVX2 void exp_neg_exact_avx2(const float* u, float* out, int n) {
   exp_neg_detail::exp_neg_chunks(u, out, n, exp_neg_detail::PlainExp{});
 }
 
 }  // namespace hf::fast
-#pragma GCC pop_options
 
 #else
 

@@ -1,14 +1,14 @@
 // exp_neg_exact_fma: exp_neg_exact's AVX2 loop with the double exp's multiply-adds fused (FMA3).
 // The results are the others' (exp_neg_exact.hpp): a double within 2^-37 of exp rounds the
-// same way whatever its last bits, and fusing only drops roundings. This file alone is compiled
-// for FMA (the pragma below); the project forbids contraction everywhere else.
+// same way whatever its last bits, and fusing only drops roundings. Only the functions here are
+// compiled for FMA (HF_TARGET_AVX2_FMA); the project forbids contraction everywhere else.
 #include "kernels/bilateral_filter/exp_neg_exact.hpp"
 
 #include "kernels/bilateral_filter/exp_neg_detail.hpp"
 
 #if HF_EXP_NEG_VECTOR
-#pragma GCC push_options
-#pragma GCC target("avx2,fma")
+#include "kernels/simd_dispatch.hpp"
+#define HF_EXP_NEG_CHUNKS_TARGET HF_TARGET_AVX2_FMA
 #include "kernels/bilateral_filter/exp_neg_avx2_chunks.hpp"
 
 namespace hf::fast {
@@ -17,7 +17,7 @@ namespace {
 
 /// exp_double with every multiply-add fused (FMA3): the same reduction, polynomial and scaling,
 /// each a * b + c rounded once instead of twice, so within the same bound of exp(x).
-__attribute__((always_inline)) inline __m256d exp_double_fma(const __m256d& x) {
+HF_TARGET_AVX2_FMA __attribute__((always_inline)) inline __m256d exp_double_fma(const __m256d& x) {
   const __m256d shift = _mm256_set1_pd(kRoundShift);
   const __m256d shifted = _mm256_fmadd_pd(x, _mm256_set1_pd(kLog2e), shift);
   const __m256d k = _mm256_sub_pd(shifted, shift);
@@ -35,18 +35,17 @@ __attribute__((always_inline)) inline __m256d exp_double_fma(const __m256d& x) {
 }
 
 struct FusedExp {
-  __attribute__((always_inline)) __m256d operator()(const __m256d& x) const { return exp_double_fma(x); }
+  HF_TARGET_AVX2_FMA __attribute__((always_inline)) __m256d operator()(const __m256d& x) const { return exp_double_fma(x); }
 };
 
 }  // namespace
 }  // namespace exp_neg_detail
 
-void exp_neg_exact_fma(const float* u, float* out, int n) {
+HF_TARGET_AVX2_FMA void exp_neg_exact_fma(const float* u, float* out, int n) {
   exp_neg_detail::exp_neg_chunks(u, out, n, exp_neg_detail::FusedExp{});
 }
 
 }  // namespace hf::fast
-#pragma GCC pop_options
 
 #else
 
