@@ -23,24 +23,30 @@ constexpr double kMaxU = 105.0;                        // exp(-105) < 2^-151 rou
 constexpr double kMargin = 0x1p-30;                    // the library's double lies within this of exp (relative)
 constexpr int kChunk = 256;                            // arguments per pass (the unsure bits fit on the stack)
 
-/// exp(x) in double for x in [-105, 0], within ~2^-37 relative: x = k ln2 + r, |r| <= ln2 / 2
-/// (a little more at a tie), e^r by Taylor to degree 9 (truncation < 7e-12) in Estrin's order
-/// (short dependency chains), 2^k from the rounded value's low bits (k + 1023 in [871, 1023]).
+/// e^r ~ kExpPoly[0] + kExpPoly[1] r + ... + kExpPoly[7] r^7 on |r| <= 1.0001 ln2 / 2: the
+/// degree-7 interpolant at the Chebyshev nodes of that interval, its coefficients rounded to
+/// double, within 8.1e-11 (2^-33.5) relative by the interpolation error bound (5.5e-11 measured
+/// over 8,001 points in 60-digit decimal arithmetic; both from scripts/exp_poly.py, which
+/// computes the coefficients).
+constexpr double kExpPoly[8] = {0x1.ffffffffa7011p-1, 0x1.fffffffff61ddp-1, 0x1.0000005c981fcp-1, 0x1.5555557e7777ep-3,
+                                0x1.555464884204ep-5, 0x1.1110a6173845ep-7, 0x1.6da767a4988a9p-10, 0x1.a17e052cd2c8fp-13};
+
+/// exp(x) in double for x in [-105, 0], within ~2^-33.5 relative: x = k ln2 + r, |r| <= ln2 / 2
+/// (a little more at a tie), e^r by kExpPoly in Estrin's order (short dependency chains), 2^k
+/// from the rounded value's low bits (k + 1023 in [871, 1023]).
 /// D is __m128d or __m256d, passed by reference: compiled without AVX, this template may not take
 /// or return an __m256d by value (clang refuses, GCC warns), and it is always inlined into the
 /// entry points anyway.
 template <class D>
 __attribute__((always_inline)) inline void exp_double(const D& x, D& y) {
   typedef long long L __attribute__((vector_size(sizeof(D))));
+  const double* c = kExpPoly;
   const D shifted = x * kLog2e + kRoundShift;
   const D k = shifted - kRoundShift;
   const D r = (x - k * kLn2Hi) - k * kLn2Lo;
   const D r2 = r * r, r4 = r2 * r2;
-  const D p01 = r + 1.0, p23 = r * (1.0 / 6.0) + 0.5;
-  const D p45 = r * (1.0 / 120.0) + 1.0 / 24.0, p67 = r * (1.0 / 5040.0) + 1.0 / 720.0;
-  const D p89 = r * (1.0 / 362880.0) + 1.0 / 40320.0;
-  const D p0_3 = p23 * r2 + p01, p4_7 = p67 * r2 + p45;
-  const D p = (p89 * r4 + p4_7) * r4 + p0_3;
+  const D p01 = r * c[1] + c[0], p23 = r * c[3] + c[2], p45 = r * c[5] + c[4], p67 = r * c[7] + c[6];
+  const D p = (p67 * r2 + p45) * r4 + (p23 * r2 + p01);
   const L bits = ((L)shifted + 1023) << 52;  // a vector cast: the same bits, as integers
   y = p * (D)bits;
 }

@@ -6,11 +6,12 @@
 //
 // Why this can equal the library without copying its algorithm: glibc's expf (2.28 on) computes
 // exp in double and rounds once to float, its double within 0.002 float ulp (2^-32 relative) of
-// exp(x) (its source states 0.502 ulp). Here exp(-u) is computed in double as well, within about
-// 2^-41 (u reduced by ln 2 split in two parts, a Taylor polynomial of degree 10 on |r| <= ln2/2,
-// an exact power of two), and both ends of y (1 -+ 2^-30) are rounded to float: when they round
-// to the same float, so does everything within 2^-30 of y, the library's double included, and that
-// float is the library's result. Otherwise (a few % of the arguments: those within 2^-30 of a
+// exp(x) (its source states 0.502 ulp). Here exp(-u) is computed in double as well, within
+// 2^-33.5 (u reduced by ln 2 split in two parts, a degree-7 polynomial interpolating e^r at the
+// Chebyshev nodes of |r| <= ln2/2, an exact power of two: exp_neg_detail.hpp), and both ends of y
+// (1 -+ 2^-30) are rounded to float: when they round to the same float, so does everything within
+// 2^-30 of y, the library's double included (within 2^-32 + 2^-33.5 of y), and that float is the
+// library's result. Otherwise (a few % of the arguments: those within 2^-30 of a
 // midpoint between two floats) and for NaN the argument goes to std::exp itself. So the result
 // is the library's whenever its error stays under 2^-30 relative before the final rounding;
 // `ExpNegExact.*` in tests/kernels/preprocess_fast_test.cpp compare it with std::exp over
@@ -25,7 +26,7 @@ void exp_neg_exact(const float* u, float* out, int n);
 /// The same, four doubles per step (AVX2): the same results. Call only where use_avx2().
 void exp_neg_exact_avx2(const float* u, float* out, int n);
 /// The same with the double exp's multiply-adds fused (AVX2 + FMA, a quarter faster): the same
-/// results, since the proof above holds for any double within 2^-37 of exp and fusing only
+/// results, since the proof above holds for any double within 2^-33.5 of exp and fusing only
 /// drops roundings. Call only where use_avx2() and cpu_has_fma().
 void exp_neg_exact_fma(const float* u, float* out, int n);
 

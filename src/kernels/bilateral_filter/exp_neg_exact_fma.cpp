@@ -1,5 +1,5 @@
 // exp_neg_exact_fma: exp_neg_exact's AVX2 loop with the double exp's multiply-adds fused (FMA3).
-// The results are the others' (exp_neg_exact.hpp): a double within 2^-37 of exp rounds the
+// The results are the others' (exp_neg_exact.hpp): a double within 2^-33.5 of exp rounds the
 // same way whatever its last bits, and fusing only drops roundings. Only the functions here are
 // compiled for FMA (HF_TARGET_AVX2_FMA); the project forbids contraction everywhere else.
 #include "kernels/bilateral_filter/exp_neg_exact.hpp"
@@ -23,13 +23,10 @@ HF_TARGET_AVX2_FMA __attribute__((always_inline)) inline __m256d exp_double_fma(
   const __m256d k = _mm256_sub_pd(shifted, shift);
   const __m256d r = _mm256_fnmadd_pd(k, _mm256_set1_pd(kLn2Lo), _mm256_fnmadd_pd(k, _mm256_set1_pd(kLn2Hi), x));
   const __m256d r2 = _mm256_mul_pd(r, r), r4 = _mm256_mul_pd(r2, r2);
-#define HF_EXP_LINE(a, b) _mm256_fmadd_pd(r, _mm256_set1_pd(a), _mm256_set1_pd(b))  // r a + b
-  const __m256d p01 = _mm256_add_pd(r, _mm256_set1_pd(1.0)), p23 = HF_EXP_LINE(1.0 / 6.0, 0.5);
-  const __m256d p45 = HF_EXP_LINE(1.0 / 120.0, 1.0 / 24.0), p67 = HF_EXP_LINE(1.0 / 5040.0, 1.0 / 720.0);
-  const __m256d p89 = HF_EXP_LINE(1.0 / 362880.0, 1.0 / 40320.0);
+#define HF_EXP_LINE(i) _mm256_fmadd_pd(r, _mm256_set1_pd(kExpPoly[i + 1]), _mm256_set1_pd(kExpPoly[i]))
+  const __m256d p01 = HF_EXP_LINE(0), p23 = HF_EXP_LINE(2), p45 = HF_EXP_LINE(4), p67 = HF_EXP_LINE(6);
 #undef HF_EXP_LINE
-  const __m256d p0_3 = _mm256_fmadd_pd(p23, r2, p01), p4_7 = _mm256_fmadd_pd(p67, r2, p45);
-  const __m256d p = _mm256_fmadd_pd(_mm256_fmadd_pd(p89, r4, p4_7), r4, p0_3);
+  const __m256d p = _mm256_fmadd_pd(_mm256_fmadd_pd(p67, r2, p45), r4, _mm256_fmadd_pd(p23, r2, p01));
   const __m256i bits = _mm256_slli_epi64(_mm256_add_epi64(_mm256_castpd_si256(shifted), _mm256_set1_epi64x(1023)), 52);
   return _mm256_mul_pd(p, _mm256_castsi256_pd(bits));
 }
