@@ -6,7 +6,8 @@
 # / --end-to-end. Takes ~35 minutes on a 2-core machine.
 # PARTS (default "runs bench hw fpga") picks what is recomputed (fpga: scripts/fpga_results.sh); a part left out keeps its last
 # outputs in out/results, or, where those are missing, the tables docs/RESULTS.md already shows
-# (e.g. PARTS="runs bench" after a change that cannot move the hw schedule's figures).
+# (e.g. PARTS="runs bench" after a change that cannot move the hw schedule's figures); the runs
+# cannot be taken from docs/RESULTS.md, so a checkout without out/results must include them.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 FRAMES=${FRAMES:-880}
@@ -18,6 +19,10 @@ mkdir -p "$OUT"
 part() { case " $PARTS " in *" $1 "*) return 0 ;; esac; return 1; }
 # The first markdown table after the line of docs/RESULTS.md holding $1 (a part kept from there).
 kept_table() { awk -v start="$1" 'index($0, start) { f = 1; next } f && /^\|/ { print; t = 1; next } t { exit }' docs/RESULTS.md; }
+if ! part runs && [ ! -f "$OUT/synthetic_fast_rate1/summary.json" ]; then
+  echo "results: PARTS=\"$PARTS\" keeps the runs, but $OUT holds none yet: add runs to PARTS once" >&2
+  exit 1
+fi
 runs=()
 for schedule in ref fast; do
   for rate in 2 1; do
