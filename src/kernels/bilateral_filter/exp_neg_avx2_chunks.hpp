@@ -1,11 +1,11 @@
-#pragma once
 // exp_neg_exact's AVX2 loop, eight arguments per step, around a four-double exp given by the
-// caller. Each file that instantiates it defines HF_EXP_NEG_CHUNKS_TARGET first (HF_TARGET_AVX2,
-// or HF_TARGET_AVX2_FMA), so that the loop is compiled for that file's target and inlines its exp.
+// caller. Included once per target, not guarded: the includer defines HF_EXP_NEG_CHUNKS_TARGET
+// (HF_TARGET_AVX2, or HF_TARGET_AVX2_FMA) and HF_EXP_NEG_CHUNKS_NAME, and gets a loop of that
+// name compiled for that target, which inlines its exp (the two can share a unity-build file).
 #include "kernels/bilateral_filter/exp_neg_detail.hpp"
 
-#ifndef HF_EXP_NEG_CHUNKS_TARGET
-#error "define HF_EXP_NEG_CHUNKS_TARGET before including exp_neg_avx2_chunks.hpp"
+#if !defined(HF_EXP_NEG_CHUNKS_TARGET) || !defined(HF_EXP_NEG_CHUNKS_NAME)
+#error "define HF_EXP_NEG_CHUNKS_TARGET and HF_EXP_NEG_CHUNKS_NAME before including exp_neg_avx2_chunks.hpp"
 #endif
 
 #if HF_EXP_NEG_VECTOR
@@ -14,7 +14,7 @@ namespace {
 
 /// out[k] = std::exp(-u[k]) for k < n (exp_neg_exact.hpp), exp4(x) the double exp of four lanes.
 template <class Exp>
-HF_EXP_NEG_CHUNKS_TARGET __attribute__((always_inline)) inline void exp_neg_chunks(const float* u, float* out, int n, Exp exp4) {
+HF_EXP_NEG_CHUNKS_TARGET __attribute__((always_inline)) inline void HF_EXP_NEG_CHUNKS_NAME(const float* u, float* out, int n, Exp exp4) {
   const __m256d min_x = _mm256_set1_pd(-kMaxU);
   for (int c = 0; c < n; c += kChunk) {
     const int m = n - c < kChunk ? n - c : kChunk;
@@ -44,3 +44,6 @@ HF_EXP_NEG_CHUNKS_TARGET __attribute__((always_inline)) inline void exp_neg_chun
 }  // namespace
 }  // namespace hf::fast::exp_neg_detail
 #endif
+
+#undef HF_EXP_NEG_CHUNKS_TARGET
+#undef HF_EXP_NEG_CHUNKS_NAME

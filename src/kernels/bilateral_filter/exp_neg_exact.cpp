@@ -47,6 +47,7 @@ void exp_neg_exact(const float* u, float* out, int n) {
 
 // The AVX2 loop, compiled for AVX2 (no FMA: exp_neg_exact_fma.cpp is the fused twin).
 #define HF_EXP_NEG_CHUNKS_TARGET HF_TARGET_AVX2
+#define HF_EXP_NEG_CHUNKS_NAME exp_neg_chunks_avx2
 #include "kernels/bilateral_filter/exp_neg_avx2_chunks.hpp"
 
 namespace hf::fast {
@@ -63,7 +64,7 @@ struct PlainExp {
 }  // namespace exp_neg_detail
 
 HF_TARGET_AVX2 void exp_neg_exact_avx2(const float* u, float* out, int n) {
-  exp_neg_detail::exp_neg_chunks(u, out, n, exp_neg_detail::PlainExp{});
+  exp_neg_detail::exp_neg_chunks_avx2(u, out, n, exp_neg_detail::PlainExp{});
 }
 
 }  // namespace hf::fast

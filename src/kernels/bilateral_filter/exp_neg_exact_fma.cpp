@@ -9,6 +9,7 @@
 #if HF_EXP_NEG_VECTOR
 #include "kernels/simd_dispatch.hpp"
 #define HF_EXP_NEG_CHUNKS_TARGET HF_TARGET_AVX2_FMA
+#define HF_EXP_NEG_CHUNKS_NAME exp_neg_chunks_fma
 #include "kernels/bilateral_filter/exp_neg_avx2_chunks.hpp"
 
 namespace hf::fast {
@@ -39,7 +40,7 @@ struct FusedExp {
 }  // namespace exp_neg_detail
 
 HF_TARGET_AVX2_FMA void exp_neg_exact_fma(const float* u, float* out, int n) {
-  exp_neg_detail::exp_neg_chunks(u, out, n, exp_neg_detail::FusedExp{});
+  exp_neg_detail::exp_neg_chunks_fma(u, out, n, exp_neg_detail::FusedExp{});
 }
 
 }  // namespace hf::fast
