@@ -259,17 +259,31 @@ struct PlannedFrame {
   double busiest_first_start_ns = 0;
 };
 
-PlannedFrame plan_frame(const ArchPlan& plan, const std::vector<double>& d) {
-  PlannedFrame pf;
-  std::map<std::string, double> unit_free, unit_work;
-  std::map<std::string, double> unit_first;
+/// One frame of the contention-free list schedule: each call starts once the frame is released,
+/// its accelerator is free and its dependences are done, and lasts d[i]; unit_free carries the
+/// accelerators' free times from frame to frame. Returns the calls' starts.
+std::vector<double> schedule_frame(const ArchPlan& plan, const std::vector<double>& d, double release_ns,
+                                   std::map<std::string, double>& unit_free) {
+  std::vector<double> start(plan.calls.size()), end(plan.calls.size());
   for (size_t i = 0; i < plan.calls.size(); ++i) {
     const CallPlan& c = plan.calls[i];
-    double s = unit_free[c.unit];
-    for (int dep : c.deps) s = std::max(s, pf.end_ns[dep]);
-    pf.start_ns.push_back(s);
+    double s = std::max(release_ns, unit_free[c.unit]);
+    for (int dep : c.deps) s = std::max(s, end[dep]);
+    start[i] = s;
+    end[i] = s + d[i];
+    unit_free[c.unit] = end[i];
+  }
+  return start;
+}
+
+PlannedFrame plan_frame(const ArchPlan& plan, const std::vector<double>& d) {
+  PlannedFrame pf;
+  std::map<std::string, double> unit_free, unit_work, unit_first;
+  pf.start_ns = schedule_frame(plan, d, 0, unit_free);
+  for (size_t i = 0; i < plan.calls.size(); ++i) {
+    const CallPlan& c = plan.calls[i];
+    const double s = pf.start_ns[i];
     pf.end_ns.push_back(s + d[i]);
-    unit_free[c.unit] = s + d[i];
     unit_work[c.unit] += d[i];
     if (!unit_first.count(c.unit)) unit_first[c.unit] = s;
     pf.latency_ns = std::max(pf.latency_ns, s + d[i]);
@@ -284,23 +298,16 @@ PlannedFrame plan_frame(const ArchPlan& plan, const std::vector<double>& d) {
   return pf;
 }
 
-/// The contention-free pipelined schedule of `frames` frames (release f * ii, each unit's calls in
-/// frame-major issue order), its calls sorted by start time: figure 5.6b's order.
+/// The contention-free pipelined schedule of `frames` frames (frame f released at f * ii, each
+/// accelerator's calls in frame-major issue order), its calls sorted by start time: figure 5.6b's order.
 std::vector<std::pair<int, int>> pipelined_order(const ArchPlan& plan, const std::vector<double>& d, double ii,
                                                  int frames) {
   std::map<std::string, double> unit_free;
   std::vector<std::tuple<double, int, int>> starts;
-  const int n = static_cast<int>(plan.calls.size());
-  std::vector<double> end(static_cast<size_t>(frames) * n);
-  for (int f = 0; f < frames; ++f)
-    for (int i = 0; i < n; ++i) {
-      const CallPlan& c = plan.calls[i];
-      double s = std::max(f * ii, unit_free[c.unit]);
-      for (int dep : c.deps) s = std::max(s, end[f * n + dep]);
-      end[f * n + i] = s + d[i];
-      unit_free[c.unit] = s + d[i];
-      starts.emplace_back(s, f, i);
-    }
+  for (int f = 0; f < frames; ++f) {
+    const std::vector<double> s = schedule_frame(plan, d, f * ii, unit_free);
+    for (size_t i = 0; i < s.size(); ++i) starts.emplace_back(s[i], f, static_cast<int>(i));
+  }
   std::sort(starts.begin(), starts.end());
   std::vector<std::pair<int, int>> order;
   for (const auto& [s, f, i] : starts) order.emplace_back(f, i);

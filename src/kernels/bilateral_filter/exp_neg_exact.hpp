@@ -25,7 +25,7 @@ namespace hf::fast {
 void exp_neg_exact(const float* u, float* out, int n);
 /// The same, four doubles per step (AVX2): the same results. Call only where use_avx2().
 void exp_neg_exact_avx2(const float* u, float* out, int n);
-/// The same with the double exp's multiply-adds fused (AVX2 + FMA, a quarter faster): the same
+/// The same with the double exp's multiply-adds fused (AVX2 + FMA, about a fifth faster): the same
 /// results, since the proof above holds for any double within 2^-33.5 of exp and fusing only
 /// drops roundings. Call only where use_avx2() and cpu_has_fma().
 void exp_neg_exact_fma(const float* u, float* out, int n);

@@ -17,7 +17,9 @@ namespace exp_neg_detail {
 namespace {
 
 /// exp_double with every multiply-add fused (FMA3): the same reduction, polynomial and scaling,
-/// each a * b + c rounded once instead of twice, so within the same bound of exp(x).
+/// each a * b + c rounded once instead of twice, so within the same bound of exp(x). Written
+/// with intrinsics rather than by passing a fused multiply-add into exp_double: code compiled
+/// for FMA cannot be inlined into that template, which is compiled for the baseline target.
 HF_TARGET_AVX2_FMA __attribute__((always_inline)) inline __m256d exp_double_fma(const __m256d& x) {
   const __m256d shift = _mm256_set1_pd(kRoundShift);
   const __m256d shifted = _mm256_fmadd_pd(x, _mm256_set1_pd(kLog2e), shift);
