@@ -7,12 +7,19 @@
 // BM_integrate_saturated: the 4.8 m volume after its last frame was integrated 100 more times,
 // so that its free space sits at the weight cap: the state of a long run over a room seen
 // many times, where fast integrate skips saturated bricks (integrate_saturation.hpp).
+// BM_exp_neg_exact/P: bilateral_filter's exact range weight on 65,536 arguments in [0, 2] (one
+// thread; items_per_second = exps per second), P = 0 SSE, 1 AVX2, 2 AVX2 + FMA (an error line
+// where the CPU lacks the path).
 #include <benchmark/benchmark.h>
 
 #include <memory>
+#include <random>
+#include <vector>
 
 #include "hlsfusion/kernels.hpp"
 #include "io/synthetic/synthetic.hpp"
+#include "kernels/bilateral_filter/exp_neg_exact.hpp"
+#include "kernels/simd_dispatch.hpp"
 
 namespace hf {
 namespace {
@@ -115,6 +122,25 @@ void BM_integrate_dense(benchmark::State& st) { time_integrate(st, dense_inputs(
 void BM_integrate_saturated(benchmark::State& st) { time_integrate(st, dense_inputs(), saturated_volume()); }
 void BM_raycast_dense(benchmark::State& st) { time_raycast(st, dense_inputs()); }
 
+void BM_exp_neg_exact(benchmark::State& st) {
+  using Path = void (*)(const float*, float*, int);
+  const Path paths[] = {fast::exp_neg_exact, fast::exp_neg_exact_avx2, fast::exp_neg_exact_fma};
+  const int path = static_cast<int>(st.range(0));
+  if ((path == 1 && !fast::cpu_has_avx2()) || (path == 2 && !fast::cpu_has_fma())) {
+    st.SkipWithError("this CPU lacks the path");
+    return;
+  }
+  std::vector<float> u(1 << 16), out(u.size());
+  std::mt19937 gen(1);
+  std::uniform_real_distribution<float> uniform(0.0f, 2.0f);  // d^2 / (2 sigma^2) of typical neighbours
+  for (float& x : u) x = uniform(gen);
+  for (auto _ : st) {
+    paths[path](u.data(), out.data(), static_cast<int>(u.size()));
+    benchmark::DoNotOptimize(out.data());
+  }
+  st.SetItemsProcessed(static_cast<int64_t>(st.iterations()) * static_cast<int64_t>(u.size()));
+}
+
 #define HF_BENCH(fn) \
   BENCHMARK(fn)->Arg(static_cast<int>(Schedule::ref))->Arg(static_cast<int>(Schedule::fast))->Unit(benchmark::kMillisecond)
 HF_BENCH(BM_mm2m_sample);
@@ -128,6 +154,7 @@ HF_BENCH(BM_raycast);
 HF_BENCH(BM_integrate_dense);
 HF_BENCH(BM_raycast_dense);
 HF_BENCH(BM_integrate_saturated);
+BENCHMARK(BM_exp_neg_exact)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 }  // namespace hf
